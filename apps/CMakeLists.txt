@@ -1,0 +1,3 @@
+add_executable(demcp main.cpp)
+target_link_libraries(demcp PRIVATE demcp_lib CLI11::CLI11)
+demcp_target_options(demcp)

@@ -1,0 +1,2 @@
+# Sources of src/demcp/analysis (paths relative to src/).
+list(APPEND DEMCP_SOURCES)

@@ -1,0 +1,2 @@
+# Sources of src/demcp/backend (paths relative to src/).
+list(APPEND DEMCP_SOURCES)

@@ -1,0 +1,2 @@
+# Sources of src/demcp/config (paths relative to src/).
+list(APPEND DEMCP_SOURCES)
