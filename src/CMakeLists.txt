@@ -1,21 +1,31 @@
-# One library, one folder per concern. Each folder lists its own sources in sources.cmake,
-# so a change to one concern never edits another's build file.
-set(DEMCP_SOURCES)
-foreach(concern core util config packing crystal bonds manybody neighbor dynamics loading analysis io backend)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/demcp/${concern}/sources.cmake OPTIONAL)
-endforeach()
-list(TRANSFORM DEMCP_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-
-add_library(demcp_lib STATIC ${DEMCP_SOURCES})
-set_target_properties(demcp_lib PROPERTIES OUTPUT_NAME demcp)
-target_include_directories(demcp_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(demcp_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+# One library per concern (src/demcp/<concern>), each with its own CMakeLists.txt, so a concern
+# names exactly what it depends on; demcp_lib gathers them all for the CLI, tests and benchmarks.
+add_library(demcp_deps INTERFACE)
+target_include_directories(demcp_deps INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(demcp_deps INTERFACE Eigen3::Eigen fmt::fmt)
+target_compile_definitions(demcp_deps INTERFACE DEMCP_VERSION="${PROJECT_VERSION}")
 if(DEMCP_OPENMP)
-  target_link_libraries(demcp_lib PUBLIC OpenMP::OpenMP_CXX)
+  target_link_libraries(demcp_deps INTERFACE OpenMP::OpenMP_CXX)
 endif()
-target_compile_definitions(demcp_lib PUBLIC DEMCP_VERSION="${PROJECT_VERSION}"
-  DEMCP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-demcp_target_options(demcp_lib)
 if(DEMCP_SANITIZE)
-  target_link_options(demcp_lib INTERFACE -fsanitize=${DEMCP_SANITIZE})
+  target_link_options(demcp_deps INTERFACE -fsanitize=${DEMCP_SANITIZE})
 endif()
+
+# demcp_add_component(NAME SOURCES a.cpp ... DEPENDS demcp_x ...): a concern's library.
+function(demcp_add_component name)
+  cmake_parse_arguments(C "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(demcp_${name} STATIC ${C_SOURCES})
+  target_link_libraries(demcp_${name} PUBLIC demcp_deps ${C_DEPENDS})
+  demcp_target_options(demcp_${name})
+  set_property(GLOBAL APPEND PROPERTY DEMCP_COMPONENTS demcp_${name})
+endfunction()
+
+foreach(concern core util config crystal analysis manybody io packing bonds neighbor dynamics loading backend)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/demcp/${concern}/CMakeLists.txt)
+    add_subdirectory(demcp/${concern})
+  endif()
+endforeach()
+
+get_property(_components GLOBAL PROPERTY DEMCP_COMPONENTS)
+add_library(demcp_lib INTERFACE)
+target_link_libraries(demcp_lib INTERFACE ${_components})

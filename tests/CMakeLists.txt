@@ -1,15 +1,16 @@
 include(GoogleTest)
-# demcp_add_test(NAME SOURCE...): one GoogleTest executable per law or concern.
+# demcp_add_test(NAME SOURCES a.cpp ... LIBS demcp_x ...): one GoogleTest executable per law or concern.
 function(demcp_add_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE demcp_lib GTest::gtest_main)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   demcp_target_options(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
-    ENVIRONMENT "DEMCP_SHARED_DIR=${PROJECT_SOURCE_DIR}/../shared")
+    ENVIRONMENT "DEMCP_SOURCE_DIR=${PROJECT_SOURCE_DIR};DEMCP_BINARY=$<TARGET_FILE:demcp>")
 endfunction()
-# Each area keeps its own list of tests.
-foreach(area core util config packing crystal bonds manybody neighbor dynamics loading analysis io backend cli)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}.cmake OPTIONAL)
+# Each area keeps its own list of tests in tests/<kind>/<area>.cmake.
+file(GLOB _test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cmake)
+list(SORT _test_lists)
+foreach(list_file ${_test_lists})
+  include(${list_file})
 endforeach()
-include(${CMAKE_CURRENT_SOURCE_DIR}/physics/tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/invariants/tests.cmake OPTIONAL)
