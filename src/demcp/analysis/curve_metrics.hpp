@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+// Metrics of an engineering stress–strain curve from a tensile test (MODEL.md §8; INTERFACE.md
+// summary.json keys youngs_modulus_Pa, yield_stress_0p2_Pa, ultimate_stress_Pa, strain_at_ultimate,
+// strain_at_fracture). Strain is dimensionless, stress in Pa; samples in loading order.
+// All functions throw std::invalid_argument when strain and stress differ in length.
+#pragma once
+#include <cstddef>
+#include <optional>
+#include <span>
+
+namespace demcp {
+
+struct UltimatePoint {
+  double stress;  // peak stress (Pa); NaN for an empty curve
+  double strain;  // strain at the first sample reaching it
+  std::size_t index;
+};
+
+struct CurveMetrics {
+  double youngs_modulus;                     // Pa; NaN when the initial part has < 3 samples
+  std::optional<double> yield_stress;        // offset yield (Pa)
+  std::optional<double> yield_strain;        // strain at the offset-yield point
+  double ultimate_stress;                    // Pa
+  double strain_at_ultimate;
+  std::optional<double> strain_at_fracture;  // nullopt if the stress never drops far enough
+};
+
+// Peak stress and where it is first reached.
+UltimatePoint ultimate(std::span<const double> strain, std::span<const double> stress);
+
+// Least-squares slope of a line with free intercept through the initial samples: from the first
+// sample on, while the sample is before the peak and stress ≤ fraction × peak stress.
+// NaN when fewer than 3 samples qualify.
+double youngs_modulus(std::span<const double> strain, std::span<const double> stress,
+                      double fit_upto_fraction_of_peak = 0.3);
+
+// Stress at the first crossing of the curve with the offset line σ = E(ε − offset), linearly
+// interpolated between the two samples around it; nullopt if there is none or E is not > 0.
+// The crossing lies on the offset line, so its strain is yield_stress/E + offset.
+std::optional<double> offset_yield(std::span<const double> strain, std::span<const double> stress,
+                                   double E, double offset = 0.002);
+
+// First strain after the peak where stress < drop_fraction × peak stress (0 < drop_fraction < 1),
+// linearly interpolated to the level drop_fraction × peak; nullopt if it never falls that low.
+std::optional<double> strain_at_fracture(std::span<const double> strain,
+                                         std::span<const double> stress, double drop_fraction);
+
+CurveMetrics compute_curve_metrics(std::span<const double> strain, std::span<const double> stress,
+                                   double drop_fraction, double fit_upto_fraction_of_peak = 0.3,
+                                   double offset = 0.002);
+
+}  // namespace demcp

@@ -1,0 +1,1 @@
+demcp_add_component(backend SOURCES cpu.cpp DEPENDS demcp_bonds)

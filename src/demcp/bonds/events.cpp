@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: MIT
+#include "demcp/bonds/events.hpp"
+
+#include <algorithm>
+
+#include "demcp/bonds/network.hpp"
+
+namespace demcp {
+
+namespace {
+
+Vec3 bond_centre(const System& s, std::uint32_t b) {
+  const Vec3 branch = bond_branch(s, b);
+  const double l = branch.norm();
+  const double ri = s.elements.radius[s.bonds.i[b]], rj = s.elements.radius[s.bonds.j[b]];
+  return s.elements.x[s.bonds.i[b]] + branch * ((ri + 0.5 * (l - ri - rj)) / l);
+}
+
+// A fresh stamp value marks "visited" without clearing the scratch arrays each time.
+std::uint32_t next_stamp(System& s) {
+  if (s.visit_stamp.size() < s.bonds.size()) s.visit_stamp.resize(s.bonds.size(), 0);
+  if (s.element_stamp.size() < s.elements.size()) s.element_stamp.resize(s.elements.size(), 0);
+  if (++s.stamp == 0) {
+    std::fill(s.visit_stamp.begin(), s.visit_stamp.end(), 0);
+    std::fill(s.element_stamp.begin(), s.element_stamp.end(), 0);
+    s.stamp = 1;
+  }
+  return s.stamp;
+}
+
+void harden(System& s, std::uint32_t b, double h) {
+  if (s.bonds.state[b] == BondState::intact) s.bonds.shear_strength[b] *= 1.0 + h;
+}
+
+template <class Visit>
+void for_each_bond_of(const System& s, std::uint32_t element, Visit&& visit) {
+  for (std::uint32_t k = s.adjacency.offset[element]; k < s.adjacency.offset[element + 1]; ++k)
+    visit(s.adjacency.entries[k] >> 1);
+}
+
+}  // namespace
+
+void harden_around(System& s, std::uint32_t b) {
+  const HardeningModel& h = s.model.hardening;
+  const Bonds& B = s.bonds;
+  switch (h.scheme) {
+    case HardeningScheme::none:
+      return;
+    case HardeningScheme::self:
+      harden(s, b, h.self_increment);
+      return;
+    case HardeningScheme::neighbour:
+    case HardeningScheme::next_nearest: {
+      const std::uint32_t stamp = next_stamp(s);
+      s.visit_stamp[b] = stamp;
+      harden(s, b, h.self_increment);
+      // First shell: bonds sharing an element with b; second shell: sharing one with a first-shell bond.
+      std::uint32_t first[2] = {B.i[b], B.j[b]};
+      std::vector<std::uint32_t>& ring = s.walk;
+      ring.clear();
+      for (std::uint32_t e : first)
+        for_each_bond_of(s, e, [&](std::uint32_t c) {
+          if (s.visit_stamp[c] != stamp) {
+            s.visit_stamp[c] = stamp;
+            ring.push_back(c);
+          }
+        });
+      const std::size_t first_count = ring.size();
+      if (h.scheme == HardeningScheme::next_nearest)
+        for (std::size_t k = 0; k < first_count; ++k)
+          for (std::uint32_t e : {B.i[ring[k]], B.j[ring[k]]})
+            for_each_bond_of(s, e, [&](std::uint32_t c) {
+              if (s.visit_stamp[c] != stamp) {
+                s.visit_stamp[c] = stamp;
+                ring.push_back(c);
+              }
+            });
+      for (std::uint32_t c : ring) harden(s, c, h.neighbour_increment);
+      return;
+    }
+    case HardeningScheme::exponential: {
+      const Elements& e = s.elements;
+      double mean_diameter = 0;
+      for (double r : e.radius) mean_diameter += 2 * r;
+      mean_diameter /= static_cast<double>(e.size());
+      const double reach = exponential_hardening_reach(h.h0, h.alpha, mean_diameter, h.cutoff);
+      const Vec3 centre = bond_centre(s, b);
+      const double r_max = *std::max_element(e.radius.begin(), e.radius.end());
+      const std::uint32_t stamp = next_stamp(s);
+      // Walk the element graph outwards from b's elements, keeping elements that can carry a bond
+      // centre within reach; harden each bond met once.
+      std::vector<std::uint32_t>& frontier = s.walk;
+      frontier.assign({B.i[b], B.j[b]});
+      for (std::uint32_t el : frontier) s.element_stamp[el] = stamp;
+      for (std::size_t k = 0; k < frontier.size(); ++k) {
+        for_each_bond_of(s, frontier[k], [&](std::uint32_t c) {
+          if (s.visit_stamp[c] != stamp) {
+            s.visit_stamp[c] = stamp;
+            const double d = c == b ? 0.0 : (bond_centre(s, c) - centre).norm();
+            harden(s, c, exponential_hardening(h.h0, h.alpha, d, mean_diameter, h.cutoff));
+          }
+          for (std::uint32_t other : {B.i[c], B.j[c]}) {
+            if (s.element_stamp[other] == stamp) continue;
+            s.element_stamp[other] = stamp;
+            if ((e.x[other] - centre).norm() <= reach + 2 * r_max) frontier.push_back(other);
+          }
+        });
+      }
+      return;
+    }
+  }
+}
+
+void apply_bond_events(System& s) {
+  Bonds& B = s.bonds;
+  const Elements& e = s.elements;
+  const BondModel& bm = s.model.bond;
+  for (std::uint32_t b : s.events) {
+    const auto mode = static_cast<FailureMode>(B.failing[b]);
+    B.failing[b] = 0;
+    if (mode == FailureMode::tension) ++s.counters.broken_tension;
+    else ++s.counters.broken_shear;
+    const double ri = e.radius[B.i[b]], rj = e.radius[B.j[b]];
+    const double opening = bond_branch(s, b).norm() - ri - rj - B.gap0[b];
+    if (bm.reform && may_reform(opening, B.slip[b].norm(), bm.reform_limit * 0.5 * (ri + rj))) {
+      reset_bond(s, b);
+      if (B.times_reformed[b] < 0xffff) ++B.times_reformed[b];
+      ++s.counters.reformed;
+      harden_around(s, b);
+    } else {
+      B.state[b] = BondState::failed;
+      B.fn[b] = 0;
+      B.fs[b] = Vec3::Zero();
+      B.mt[b] = 0;
+      B.mb[b] = Vec3::Zero();
+      ++s.counters.failed_permanently;
+    }
+  }
+  s.events.clear();
+}
+
+}  // namespace demcp

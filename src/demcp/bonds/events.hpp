@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: MIT
+// Bond events after the force evaluation: failure, reformation or permanent failure, and hardening
+// (MODEL.md §5). Applied serially in bond-id order, so results do not depend on the thread count.
+#pragma once
+#include "demcp/dynamics/system.hpp"
+
+namespace demcp {
+
+// Processes the bonds listed in s.events (their failing flag says the mode).
+void apply_bond_events(System& s);
+
+// Raises the shear strength of bond b and of the bonds around it by the configured scheme.
+void harden_around(System& s, std::uint32_t b);
+
+}  // namespace demcp

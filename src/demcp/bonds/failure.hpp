@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+// Bond failure, reformation and hardening rules (MODEL.md §3 and §5), as small pure functions.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace demcp {
+
+enum class FailureMode : std::uint8_t { none = 0, tension = 1, shear = 2 };
+
+struct StrengthRules {
+  bool break_in_tension = true;
+  bool break_in_shear = true;
+  double tan_friction = 0.0;  // τ_c = c - (F_n/A) tan φ
+};
+
+// Tension is checked first: a bond over both limits counts as a tensile failure.
+inline FailureMode failure_mode(const StrengthRules& rules, double sigma, double tau, double normal_stress,
+                                double tensile_strength, double cohesion) {
+  if (rules.break_in_tension && sigma >= tensile_strength) return FailureMode::tension;
+  const double shear_limit = cohesion - normal_stress * rules.tan_friction;
+  if (rules.break_in_shear && tau >= shear_limit) return FailureMode::shear;
+  return FailureMode::none;
+}
+
+// A failed bond re-forms while the pair is still close to its original bonded geometry: neither the gap
+// opening nor the accumulated slip at the contact exceeds delta_max (MODEL.md §5).
+inline bool may_reform(double gap_opening, double slip, double delta_max) {
+  return std::max(gap_opening, slip) < delta_max;
+}
+
+// Scheme (iii): increment at distance d between bond centres, h0 exp(-α d / d̄), zero below the cutoff.
+inline double exponential_hardening(double h0, double alpha, double distance, double mean_diameter,
+                                    double cutoff) {
+  const double h = h0 * std::exp(-alpha * distance / mean_diameter);
+  return h < cutoff ? 0.0 : h;
+}
+
+// Distance beyond which scheme (iii) gives nothing.
+inline double exponential_hardening_reach(double h0, double alpha, double mean_diameter, double cutoff) {
+  return h0 <= cutoff ? 0.0 : std::log(h0 / cutoff) * mean_diameter / alpha;
+}
+
+}  // namespace demcp

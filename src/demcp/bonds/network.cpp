@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+#include "demcp/bonds/network.hpp"
+
+#include <algorithm>
+
+namespace demcp {
+
+BondStiffness bond_stiffness(const System& s, std::uint32_t a, std::uint32_t b, const Vec3& n_lab) {
+  const Model& m = s.model;
+  const double kn0 = m.bond.modulus / (s.elements.radius[a] + s.elements.radius[b]);
+  const double ks0 = kn0 / m.bond.stiffness_ratio;
+  auto factors = [&](std::int32_t grain) {
+    const Vec3 n_crystal = m.grain_g.empty() ? n_lab : Vec3(m.grain_g[static_cast<std::size_t>(grain)] * n_lab);
+    return std::pair{direction_factor(m.normal_law, n_crystal), direction_factor(m.shear_law, n_crystal)};
+  };
+  const std::int32_t ga = s.elements.grain[a], gb = s.elements.grain[b];
+  auto [fn, fs] = factors(ga);
+  if (gb != ga) {
+    const auto [fn_b, fs_b] = factors(gb);
+    fn = 0.5 * (fn + fn_b);
+    fs = 0.5 * (fs + fs_b);
+  }
+  return {kn0 * fn, ks0 * fs};
+}
+
+void reset_bond(System& s, std::uint32_t b) {
+  Bonds& B = s.bonds;
+  const Vec3 branch = bond_branch(s, b);
+  const double length = branch.norm();
+  const BondStiffness k = bond_stiffness(s, B.i[b], B.j[b], branch / length);
+  B.kn[b] = k.kn;
+  B.ks[b] = k.ks;
+  B.rest_length[b] = length;
+  B.branch_prev[b] = branch;
+  B.fn[b] = 0;
+  B.fs[b] = Vec3::Zero();
+  B.mt[b] = 0;
+  B.mb[b] = Vec3::Zero();
+  B.state[b] = BondState::intact;
+}
+
+std::uint32_t add_bond(System& s, std::uint32_t i, std::uint32_t j, const std::array<std::int8_t, 3>& image) {
+  Bonds& B = s.bonds;
+  const auto b = static_cast<std::uint32_t>(B.size());
+  const double ri = s.elements.radius[i], rj = s.elements.radius[j];
+  B.i.push_back(i);
+  B.j.push_back(j);
+  B.image.push_back(image);
+  B.kn.push_back(0);
+  B.ks.push_back(0);
+  B.radius.push_back(s.model.bond.radius_multiplier * std::min(ri, rj));
+  B.tensile_strength.push_back(s.model.bond.tensile_strength);
+  B.shear_strength.push_back(s.model.bond.shear_strength);
+  B.rest_length.push_back(0);
+  B.branch_prev.push_back(Vec3::Zero());
+  B.fn.push_back(0);
+  B.fs.push_back(Vec3::Zero());
+  B.mt.push_back(0);
+  B.mb.push_back(Vec3::Zero());
+  B.slip.push_back(Vec3::Zero());
+  B.times_reformed.push_back(0);
+  B.state.push_back(BondState::intact);
+  B.force_j.push_back(Vec3::Zero());
+  B.torque_i.push_back(Vec3::Zero());
+  B.torque_j.push_back(Vec3::Zero());
+  B.failing.push_back(0);
+  B.gap0.push_back(0);
+  reset_bond(s, b);
+  B.gap0[b] = B.rest_length[b] - ri - rj;
+  return b;
+}
+
+void create_bond_network(System& s) {
+  s.bonds = Bonds{};
+  const Elements& e = s.elements;
+  const double r_max = e.size() ? *std::max_element(e.radius.begin(), e.radius.end()) : 0.0;
+  const double tol = s.model.bond.gap_tolerance;
+  const double cutoff = 2.0 * r_max * (1.0 + 0.5 * tol) * (1.0 + 1e-9);
+  for (const PairCandidate& p : find_pairs(e.x, cutoff, s.cell)) {
+    const double ri = e.radius[p.i], rj = e.radius[p.j];
+    Vec3 branch = e.x[p.j] - e.x[p.i];
+    if (s.cell.periodic) branch += s.cell.shift(p.image);
+    const double gap = branch.norm() - ri - rj;
+    if (gap <= tol * 0.5 * (ri + rj) * (1.0 + 1e-9)) add_bond(s, p.i, p.j, p.image);
+  }
+  build_adjacency(s);
+}
+
+void build_adjacency(System& s) {
+  const std::size_t n = s.elements.size();
+  BondAdjacency& adj = s.adjacency;
+  adj.offset.assign(n + 1, 0);
+  for (std::size_t b = 0; b < s.bonds.size(); ++b) {
+    ++adj.offset[s.bonds.i[b] + 1];
+    ++adj.offset[s.bonds.j[b] + 1];
+  }
+  for (std::size_t e = 0; e < n; ++e) adj.offset[e + 1] += adj.offset[e];
+  adj.entries.resize(adj.offset[n]);
+  std::vector<std::uint32_t> fill(adj.offset.begin(), adj.offset.end() - 1);
+  // Bonds in id order, so each element's list is sorted by bond id: the gather adds in a fixed order.
+  for (std::uint32_t b = 0; b < s.bonds.size(); ++b) {
+    adj.entries[fill[s.bonds.i[b]]++] = 2 * b;
+    adj.entries[fill[s.bonds.j[b]]++] = 2 * b + 1;
+  }
+}
+
+std::vector<int> coordination(const System& s) {
+  std::vector<int> z(s.elements.size(), 0);
+  for (std::size_t b = 0; b < s.bonds.size(); ++b)
+    if (s.bonds.state[b] == BondState::intact) {
+      ++z[s.bonds.i[b]];
+      ++z[s.bonds.j[b]];
+    }
+  return z;
+}
+
+}  // namespace demcp

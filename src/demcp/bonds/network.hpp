@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// Building and maintaining the bond network (MODEL.md §2.4, §4, §5): which pairs are bonded, with which
+// stiffness and strength, and the per-element bond lists the force gather walks.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "demcp/dynamics/system.hpp"
+#include "demcp/neighbor/pair_search.hpp"
+
+namespace demcp {
+
+// Current branch vector of bond b (minimum image for periodic cells).
+inline Vec3 bond_branch(const System& s, std::uint32_t b) {
+  const Vec3 d = s.elements.x[s.bonds.j[b]] - s.elements.x[s.bonds.i[b]];
+  return s.cell.periodic ? Vec3(d + s.cell.shift(s.bonds.image[b])) : d;
+}
+
+// Bonds every pair whose surface gap is within the bonding gap; replaces any existing bonds.
+void create_bond_network(System& s);
+
+// Appends a stress-free bond between i < j at the current geometry; returns its index.
+std::uint32_t add_bond(System& s, std::uint32_t i, std::uint32_t j, const std::array<std::int8_t, 3>& image);
+
+// Resets bond b to stress-free at the current geometry (creation and reformation), re-evaluating its
+// stiffness from its current direction in the crystal frame of its grains.
+void reset_bond(System& s, std::uint32_t b);
+
+// Recomputes the per-element bond lists; call after bonds are added.
+void build_adjacency(System& s);
+
+// Per-area stiffnesses of a bond along lab direction n between elements a and b (MODEL.md §4):
+// k̄n = Ē/(Ra+Rb) times the direction factor, averaged over the two grains at a grain boundary.
+struct BondStiffness {
+  double kn, ks;
+};
+BondStiffness bond_stiffness(const System& s, std::uint32_t a, std::uint32_t b, const Vec3& n_lab);
+
+// Number of intact bonds per element.
+std::vector<int> coordination(const System& s);
+
+}  // namespace demcp

@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: MIT
+// Every configuration key, declared once (STYLE.md B7). Add a key by adding one entry below; the
+// reader, --set, the resolved config.yaml and docs/config.md (regenerate it with
+// demcp_config_docs) follow from it. Fields in declaration order: key, type, unit, default_value,
+// min, max, min_exclusive, max_exclusive, list_length, choices, doc; a range left out is open.
+#include "demcp/config/schema.hpp"
+
+namespace demcp {
+
+const std::vector<ParamSpec>& parameter_table() {
+  using enum ParamType;
+  static const std::vector<ParamSpec> table = {
+      {.key = "name", .type = string, .default_value = "default",
+       .doc = "Run name; outputs go to results/<name>/ unless --out is given."},
+      {.key = "seed", .type = integer, .default_value = "1", .min = 0,
+       .doc = "Seed of every random choice (packing, grain seeds, orientations); the same seed "
+              "reproduces a run."},
+
+      {.key = "packing.type", .type = choice, .default_value = "random",
+       .choices = {"random", "sc", "fcc", "bcc", "file"},
+       .doc = "Element placement: random dense packing (MODEL.md §2), simple, face-centred or "
+              "body-centred cubic lattice, or read from packing.file."},
+      {.key = "packing.file", .type = string, .default_value = "",
+       .doc = "Packing read when packing.type is file: `x y z r` lines (Yade SpherePack export) or "
+              "a CSV with header x,y,z,radius, in m."},
+      {.key = "packing.radius_min", .type = real, .unit = "m", .default_value = "1.5e-4",
+       .min = 0, .min_exclusive = true,
+       .doc = "Smallest element radius R_min of a random packing."},
+      {.key = "packing.radius_max", .type = real, .unit = "m", .default_value = "2.5e-4",
+       .min = 0, .min_exclusive = true,
+       .doc = "Largest element radius R_max of a random packing; radii are drawn uniformly from "
+              "[R_min, R_max]."},
+      {.key = "packing.porosity", .type = real, .default_value = "0.36", .min = 0.25, .max = 0.6,
+       .doc = "Target porosity (void volume fraction) of a random packing."},
+      {.key = "packing.lattice_cells", .type = real_list, .default_value = "[4, 4, 4]", .min = 1,
+       .list_length = 3,
+       .doc = "Lattice cells along x, y and z for the sc, fcc and bcc packings."},
+
+      {.key = "specimen.shape", .type = choice, .default_value = "dogbone",
+       .choices = {"dogbone", "cylinder", "box", "periodic"},
+       .doc = "Specimen carved from the packing: round dog-bone (ASTM E8 proportions), cylinder, "
+              "box, or the whole periodic cell."},
+      {.key = "specimen.gauge_diameter", .type = real, .unit = "m", .default_value = "5e-3",
+       .min = 0, .min_exclusive = true,
+       .doc = "Diameter D of the dog-bone gauge section, or of the cylinder."},
+      {.key = "specimen.gauge_length", .type = real, .unit = "m", .default_value = "0", .min = 0,
+       .doc = "Length of the dog-bone gauge section, or of the cylinder; 0 means 4 D."},
+      {.key = "specimen.fillet_radius", .type = real, .unit = "m", .default_value = "0", .min = 0,
+       .doc = "Radius of the shoulder fillet between gauge section and grips; 0 means D."},
+      {.key = "specimen.grip_diameter", .type = real, .unit = "m", .default_value = "0", .min = 0,
+       .doc = "Diameter of each dog-bone grip end; 0 means 1.5 D."},
+      {.key = "specimen.grip_length", .type = real, .unit = "m", .default_value = "0", .min = 0,
+       .doc = "Length of each dog-bone grip end; 0 means D."},
+      {.key = "specimen.size", .type = real_list, .unit = "m",
+       .default_value = "[4e-3, 4e-3, 8e-3]", .min = 0, .min_exclusive = true, .list_length = 3,
+       .doc = "Edge lengths along x, y and z of the box specimen, or of the periodic cell a random "
+              "packing fills."},
+
+      {.key = "material.density", .type = real, .unit = "kg/m^3", .default_value = "8370",
+       .min = 0, .min_exclusive = true,
+       .doc = "Mass density ρ; element mass m = ρ·4/3·πR³ (MODEL.md §1)."},
+
+      {.key = "bonds.gap_tolerance", .type = real, .default_value = "0.1", .min = 0,
+       .doc = "Bonding gap g_b: pairs whose surface gap is at most this fraction of their mean "
+              "radius are bonded (MODEL.md §2)."},
+      {.key = "bonds.radius_multiplier", .type = real, .default_value = "0.9", .min = 0,
+       .max = 1, .min_exclusive = true,
+       .doc = "λ̄: bond radius R̄ = λ̄·min(R_i, R_j) (MODEL.md §3)."},
+      {.key = "bonds.modulus", .type = real, .unit = "Pa", .default_value = "200e9", .min = 0,
+       .min_exclusive = true,
+       .doc = "Bond modulus Ē (PFC emod): normal stiffness per unit area k̄_n = Ē/(R_i + R_j)."},
+      {.key = "bonds.stiffness_ratio", .type = real, .default_value = "2.5", .min = 0,
+       .min_exclusive = true,
+       .doc = "k̄_n/k̄_s, normal over shear stiffness per unit area."},
+      {.key = "bonds.moment_factor", .type = real, .default_value = "1.0", .min = 0,
+       .doc = "Multiplier on the bending (k̄_n·I) and twisting (k̄_s·J) stiffness; 0 leaves a "
+              "bond that carries no moment."},
+      {.key = "bonds.moment_contribution", .type = real, .default_value = "1.0", .min = 0,
+       .max = 1,
+       .doc = "β̄: weight of the bending and twisting moments in the rim stresses σ and τ "
+              "(MODEL.md §3)."},
+      {.key = "bonds.tensile_strength", .type = real, .unit = "Pa", .default_value = "1.5e9",
+       .min = 0, .min_exclusive = true,
+       .doc = "σ_c: a bond breaks in tension when its rim stress σ ≥ σ_c."},
+      {.key = "bonds.shear_strength", .type = real, .unit = "Pa", .default_value = "1.5e9",
+       .min = 0, .min_exclusive = true,
+       .doc = "Cohesion c: a bond breaks in shear when τ ≥ τ_c = c − σ·tanφ."},
+      {.key = "bonds.friction_angle_deg", .type = real, .unit = "deg", .default_value = "0",
+       .min = 0, .max = 89,
+       .doc = "Friction angle φ of the shear strength τ_c = c − σ·tanφ."},
+      {.key = "bonds.break_in_tension", .type = boolean, .default_value = "true",
+       .doc = "Let bonds fail in tension (the paper's hardening runs switch it off)."},
+      {.key = "bonds.break_in_shear", .type = boolean, .default_value = "true",
+       .doc = "Let bonds fail in shear."},
+      {.key = "bonds.reform", .type = boolean, .default_value = "true",
+       .doc = "Re-create a failed bond at once, stress-free, while the pair is within "
+              "reform_limit of its bonded geometry (the paper's plasticity, MODEL.md §5)."},
+      {.key = "bonds.reform_limit", .type = real, .default_value = "0.3", .min = 0,
+       .doc = "δ_max as a fraction of the pair's mean radius: a failed bond further from its "
+              "bonded geometry stays broken for good."},
+      {.key = "bonds.rewiring", .type = boolean, .default_value = "false",
+       .doc = "Bond elements that come within the bonding gap during deformation (beyond the "
+              "paper, MODEL.md §5)."},
+
+      {.key = "contact.enabled", .type = boolean, .default_value = "false",
+       .doc = "Compression-only contact between unbonded touching elements, against "
+              "interpenetration after failure (off in the paper's cases)."},
+      {.key = "contact.modulus", .type = real, .unit = "Pa", .default_value = "200e9", .min = 0,
+       .min_exclusive = true,
+       .doc = "Modulus of that contact, in the convention of bonds.modulus."},
+
+      {.key = "anisotropy.type", .type = choice, .default_value = "none",
+       .choices = {"none", "spheroid", "cubic_harmonic"},
+       .doc = "Bond stiffness against direction in the crystal frame: isotropic, spheroid "
+              "distributions (paper Fig. 3) or k̄(n) = k̄₀[1 + β(n₁⁴+n₂⁴+n₃⁴ − 3/5)] (MODEL.md §4)."},
+      {.key = "anisotropy.normal.axes", .type = choice, .default_value = "100",
+       .choices = {"100", "111"},
+       .doc = "Normal stiffness: spheroids along the 3 <100> axes (Zener ratio below 1) or the 4 "
+              "<111> axes (above 1)."},
+      {.key = "anisotropy.normal.profile", .type = choice, .default_value = "lobe",
+       .choices = {"lobe", "centred"},
+       .doc = "Normal stiffness: spheroids touching the origin (lobes) or centred on it "
+              "(PAPER_NOTES.md §2.3)."},
+      {.key = "anisotropy.normal.combine", .type = choice, .default_value = "max",
+       .choices = {"max", "sum"},
+       .doc = "Normal stiffness: the envelope (max) or the sum of the spheroids."},
+      {.key = "anisotropy.normal.aspect", .type = real, .default_value = "2.0", .min = 0,
+       .min_exclusive = true,
+       .doc = "Normal stiffness: spheroid aspect ratio a_i/a_j (along the axis over across it)."},
+      {.key = "anisotropy.normal.beta", .type = real, .default_value = "0", .min = -2.5,
+       .max = 3.75,
+       .doc = "Normal stiffness: β of the cubic harmonic; the range keeps k̄ ≥ 0 in every "
+              "direction."},
+      {.key = "anisotropy.shear.axes", .type = choice, .default_value = "100",
+       .choices = {"100", "111"},
+       .doc = "Shear stiffness: spheroids along the 3 <100> axes (Zener ratio below 1) or the 4 "
+              "<111> axes (above 1)."},
+      {.key = "anisotropy.shear.profile", .type = choice, .default_value = "lobe",
+       .choices = {"lobe", "centred"},
+       .doc = "Shear stiffness: spheroids touching the origin (lobes) or centred on it "
+              "(PAPER_NOTES.md §2.3)."},
+      {.key = "anisotropy.shear.combine", .type = choice, .default_value = "max",
+       .choices = {"max", "sum"},
+       .doc = "Shear stiffness: the envelope (max) or the sum of the spheroids."},
+      {.key = "anisotropy.shear.aspect", .type = real, .default_value = "2.0", .min = 0,
+       .min_exclusive = true,
+       .doc = "Shear stiffness: spheroid aspect ratio a_i/a_j (along the axis over across it)."},
+      {.key = "anisotropy.shear.beta", .type = real, .default_value = "0", .min = -2.5,
+       .max = 3.75,
+       .doc = "Shear stiffness: β of the cubic harmonic; the range keeps k̄ ≥ 0 in every "
+              "direction."},
+
+      {.key = "grains.count", .type = integer, .default_value = "1", .min = 1,
+       .doc = "Number of grains, Voronoi cells from random seeds; 1 is a single crystal."},
+      {.key = "grains.tess_file", .type = string, .default_value = "",
+       .doc = "Neper .tess file with the grain seeds and orientations; empty: random seeds."},
+      {.key = "grains.orientation", .type = choice, .default_value = "random",
+       .choices = {"random", "fixed"},
+       .doc = "Grain orientations: uniformly random, or every grain at grains.euler_deg."},
+      {.key = "grains.euler_deg", .type = real_list, .unit = "deg", .default_value = "[0, 0, 0]",
+       .list_length = 3,
+       .doc = "Bunge Euler angles (φ1, Φ, φ2) used when grains.orientation is fixed."},
+
+      {.key = "hardening.scheme", .type = choice, .default_value = "none",
+       .choices = {"none", "self", "neighbour", "next_nearest", "exponential"},
+       .doc = "Shear-strength increase τ_c ← τ_c(1 + h) on each reformation (MODEL.md §5): none, "
+              "the reformed bond only, also its neighbours, also theirs, or decaying with distance."},
+      {.key = "hardening.self_increment", .type = real, .default_value = "0.016", .min = 0,
+       .doc = "h_self: increase of the reformed bond (self, neighbour and next_nearest schemes)."},
+      {.key = "hardening.neighbour_increment", .type = real, .default_value = "0.002", .min = 0,
+       .doc = "h₁: increase of every bond sharing an element with the reformed one (neighbour "
+              "and next_nearest schemes)."},
+      {.key = "hardening.alpha", .type = real, .default_value = "5", .min = 0,
+       .min_exclusive = true,
+       .doc = "α of the exponential scheme h = h₀·exp(−α·d/d̄); smaller α hardens more bonds."},
+      {.key = "hardening.h0", .type = real, .default_value = "0.016", .min = 0,
+       .doc = "h₀ of the exponential scheme: the increase at zero distance."},
+      {.key = "hardening.cutoff", .type = real, .default_value = "1e-5", .min = 0,
+       .doc = "The exponential scheme skips increases h below this, which bounds its reach."},
+
+      {.key = "manybody.type", .type = choice, .default_value = "none",
+       .choices = {"none", "volumetric", "local_strain"},
+       .doc = "Many-body correction on each element's best-fit local strain: none, the volumetric "
+              "term ½K_vΩθ² (THEORY.md §2.2) or the full ΔC (§2.3)."},
+      {.key = "manybody.K_v", .type = real, .unit = "Pa", .default_value = "0", .min = 0,
+       .doc = "K_v of the volumetric term; it adds K_v to C11 and C12 and nothing to C44."},
+
+      {.key = "dynamics.damping", .type = real, .default_value = "0.7", .min = 0, .max = 1,
+       .max_exclusive = true,
+       .doc = "α of the PFC local damping F_d = −α|F|sign(v), per component of forces and "
+              "moments (MODEL.md §6)."},
+      {.key = "dynamics.viscous_damping", .type = real, .default_value = "0", .min = 0,
+       .doc = "Viscous damping as a fraction of critical damping; 0 switches it off."},
+      {.key = "dynamics.safety_factor", .type = real, .default_value = "0.5", .min = 0, .max = 1,
+       .min_exclusive = true,
+       .doc = "Time step as a fraction of the critical step (THEORY.md §6)."},
+      {.key = "dynamics.timestep", .type = real, .unit = "s", .default_value = "0", .min = 0,
+       .doc = "Fixed time step; 0 means safety_factor × the critical step."},
+      {.key = "dynamics.density_scaling", .type = boolean, .default_value = "false",
+       .doc = "Scale each element's mass and inertia so its critical step equals target_timestep "
+              "(quasi-static runs only, THEORY.md §6)."},
+      {.key = "dynamics.target_timestep", .type = real, .unit = "s", .default_value = "0",
+       .min = 0,
+       .doc = "Time step that density scaling aims at; it must be set when density_scaling is on."},
+
+      {.key = "loading.velocity", .type = real, .unit = "m/s", .default_value = "5.0", .min = 0,
+       .doc = "Axial speed of each grip; the two grips move apart in opposite directions."},
+      {.key = "loading.max_strain", .type = real, .default_value = "0.1", .min = 0,
+       .min_exclusive = true,
+       .doc = "The test stops when the strain reaches this value."},
+      {.key = "loading.fracture_drop", .type = real, .default_value = "0.3", .min = 0, .max = 1,
+       .min_exclusive = true, .max_exclusive = true,
+       .doc = "The test stops at fracture: when the stress falls below this fraction of its peak."},
+      {.key = "loading.grip_hold_length", .type = real, .unit = "m", .default_value = "0",
+       .min = 0,
+       .doc = "Axial length of each end region whose elements move with the grip; 0 means half "
+              "the grip length."},
+      {.key = "loading.max_steps", .type = integer, .default_value = "0", .min = 0,
+       .doc = "The run stops after this many time steps (like --max-steps); 0 means no limit."},
+
+      {.key = "output.record_every", .type = integer, .default_value = "100", .min = 1,
+       .doc = "Time steps between rows of stress_strain.csv."},
+      {.key = "output.vtk_every", .type = integer, .default_value = "2000", .min = 0,
+       .doc = "Time steps between VTK frames; 0 writes only the first and the last."},
+      {.key = "output.vtk", .type = boolean, .default_value = "true",
+       .doc = "Write vtk/series.pvd and its .vtu frames."},
+      {.key = "output.plot", .type = boolean, .default_value = "true",
+       .doc = "Draw stress_strain.png at the end of the run."},
+      {.key = "output.progress_every", .type = integer, .default_value = "500", .min = 1,
+       .doc = "Time steps between progress lines on the terminal (--quiet silences them)."},
+      {.key = "output.reference_curve", .type = string, .default_value = "",
+       .doc = "Stress–strain CSV drawn with the result on stress_strain.png; empty: none."},
+
+      {.key = "checkpoint.every", .type = integer, .default_value = "0", .min = 0,
+       .doc = "Time steps between restart files in checkpoint/; 0 writes one only at the end."},
+      {.key = "checkpoint.keep", .type = integer, .default_value = "2", .min = 1,
+       .doc = "Number of most recent checkpoints kept."},
+
+      {.key = "elastic.strain", .type = real, .default_value = "1e-5", .min = 0,
+       .min_exclusive = true,
+       .doc = "Amplitude h of the ±h affine strains of the elastic probe (THEORY.md §4)."},
+      {.key = "elastic.relax_tolerance", .type = real, .default_value = "1e-8", .min = 0,
+       .min_exclusive = true,
+       .doc = "The elastic probe relaxes each strained state until the unbalanced-force ratio is "
+              "below this."},
+      {.key = "elastic.max_relax_steps", .type = integer, .default_value = "20000", .min = 1,
+       .doc = "Most time steps of relaxation per strained state of the elastic probe."},
+  };
+  return table;
+}
+
+}  // namespace demcp

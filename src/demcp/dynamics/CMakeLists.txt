@@ -1,0 +1,1 @@
+demcp_add_component(dynamics SOURCES step.cpp DEPENDS demcp_backend demcp_bonds)

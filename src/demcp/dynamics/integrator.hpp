@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+// Velocity Verlet with PFC local damping (MODEL.md §6, THEORY.md §6), one degree of freedom at a time.
+#pragma once
+#include <cmath>
+
+#include "demcp/core/math.hpp"
+
+namespace demcp {
+
+// Local (non-viscous) damping F_d = -α |F| sign(v) per component, plus optional viscous damping -c v
+// (c as a fraction of the critical value is applied by the caller through viscous_rate = c/m).
+inline Vec3 damped_force(const Vec3& f, const Vec3& v, double alpha) {
+  Vec3 out;
+  for (int k = 0; k < 3; ++k) {
+    const double s = v[k] > 0 ? 1.0 : (v[k] < 0 ? -1.0 : 0.0);
+    out[k] = f[k] - alpha * std::abs(f[k]) * s;
+  }
+  return out;
+}
+
+}  // namespace demcp

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+#include "demcp/dynamics/step.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "demcp/backend/cpu.hpp"
+#include "demcp/bonds/events.hpp"
+#include "demcp/bonds/network.hpp"
+#include "demcp/bonds/parallel_bond.hpp"
+
+namespace demcp {
+
+void evaluate_forces(System& s, bool measure) {
+  cpu::evaluate_bonds(s);      // bond springs and failure criteria, per bond
+  cpu::gather_forces(s);       // resultant force and moment per element, grip reactions
+  cpu::damp_forces(s, measure);  // local and viscous damping on free elements
+}
+
+void step(System& s, bool measure) {
+  cpu::half_kick(s);             // 1. v(t) -> v(t + dt/2)
+  cpu::drift(s);                 // 2. x(t) -> x(t + dt); grips move at their prescribed velocity
+  evaluate_forces(s, measure);   // 3-5. forces at t + dt
+  cpu::half_kick(s);             // 6. v(t + dt/2) -> v(t + dt)
+  cpu::collect_bond_events(s);   // 7. bonds over their strength, in id order
+  apply_bond_events(s);          // 8. break, reform or fail for good; harden
+  s.time += s.dt;
+  ++s.step;
+}
+
+double critical_timestep(const System& s) {
+  const Elements& e = s.elements;
+  const Bonds& B = s.bonds;
+  const double mf = s.model.bond.moment_factor;
+  std::vector<Vec3> k_tr(e.size(), Vec3::Zero()), k_rot(e.size(), Vec3::Zero());
+  for (std::uint32_t b = 0; b < B.size(); ++b) {
+    if (B.state[b] != BondState::intact) continue;
+    const Vec3 branch = bond_branch(s, b);
+    const double l = branch.norm();
+    const Vec3 n = branch / l;
+    const Vec3 n2 = n.cwiseProduct(n);
+    const Vec3 t2 = Vec3::Ones() - n2;
+    const BondSection sec = bond_section(B.radius[b]);
+    const double kn = B.kn[b] * sec.area, ks = B.ks[b] * sec.area;
+    const double k_bend = mf * B.kn[b] * sec.inertia, k_twist = mf * B.ks[b] * sec.polar;
+    const Vec3 tr = kn * n2 + ks * t2;
+    const double gap = l - e.radius[B.i[b]] - e.radius[B.j[b]];
+    for (std::uint32_t el : {B.i[b], B.j[b]}) {
+      const double arm = e.radius[el] + 0.5 * gap;
+      k_tr[el] += tr;
+      k_rot[el] += (ks * arm * arm + k_bend) * t2 + k_twist * n2;
+    }
+  }
+  double dt = INFINITY;
+  for (std::size_t el = 0; el < e.size(); ++el) {
+    if (e.motion[el] != Motion::free) continue;
+    const double kt = k_tr[el].maxCoeff(), kr = k_rot[el].maxCoeff();
+    if (kt > 0) dt = std::min(dt, std::sqrt(1.0 / (e.inv_mass[el] * kt)));
+    if (kr > 0) dt = std::min(dt, std::sqrt(1.0 / (e.inv_inertia[el] * kr)));
+  }
+  return std::sqrt(2.0) * dt;
+}
+
+}  // namespace demcp

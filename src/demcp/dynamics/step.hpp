@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include "demcp/dynamics/system.hpp"
+
+namespace demcp {
+
+// Force evaluation (stages 3-5 of the step), shared by the step and by set-up.
+void evaluate_forces(System& s, bool measure);
+
+// One time step of velocity Verlet; the order of work is in the body (docs/ARCHITECTURE.md).
+void step(System& s, bool measure);
+
+// Critical time step estimate from per-element stiffness sums (THEORY.md §6):
+// √2 · min_i min(√(m_i/K_tr,i), √(I_i/K_rot,i)), exact for FCC bonded spheres (T8).
+double critical_timestep(const System& s);
+
+}  // namespace demcp

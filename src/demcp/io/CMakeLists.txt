@@ -1,0 +1,3 @@
+demcp_add_component(io
+  SOURCES atomic_file.cpp vtu_writer.cpp csv_writer.cpp progress.cpp
+  DEPENDS nlohmann_json::nlohmann_json)

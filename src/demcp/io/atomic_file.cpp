@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+#include "demcp/io/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace demcp {
+namespace {
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& what, int err) {
+  throw std::runtime_error("cannot write '" + path.string() + "': " + what +
+                           (err != 0 ? std::string(": ") + std::strerror(err) : std::string()));
+}
+
+// fsync by name: std::ofstream does not expose its descriptor, and fsync on a read-only descriptor
+// flushes the file's dirty pages all the same (POSIX: it applies to the file, not the descriptor).
+void fsync_path(const std::filesystem::path& file, const std::filesystem::path& target) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(target, "open for fsync", errno);
+  const int rc = ::fsync(fd);
+  const int err = errno;
+  ::close(fd);
+  if (rc != 0) fail(target, "fsync", err);
+}
+
+// Makes the rename itself durable. Some file systems refuse fsync on a folder (EINVAL); the rename
+// is still atomic there, only its durability across a power cut is not guaranteed, so that is no error.
+void fsync_parent_folder(const std::filesystem::path& path) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+void rename_over(const std::filesystem::path& temp, const std::filesystem::path& path) {
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(temp.c_str());
+    fail(path, "rename from '" + temp.string() + "'", err);
+  }
+  fsync_parent_folder(path);
+}
+
+}  // namespace
+
+std::filesystem::path atomic_temp_path(const std::filesystem::path& path) {
+  std::filesystem::path temp = path;
+  temp += ".tmp." + std::to_string(::getpid());
+  return temp;
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  const std::filesystem::path temp = atomic_temp_path(path);
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail(path, "create '" + temp.string() + "'", errno);
+  const auto abandon = [&](const std::string& what, int err) {
+    ::close(fd);
+    ::unlink(temp.c_str());
+    fail(path, what, err);
+  };
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      abandon("write", errno);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) abandon("fsync", errno);
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(temp.c_str());
+    fail(path, "close", err);
+  }
+  rename_over(temp, path);
+}
+
+AtomicOutputFile::AtomicOutputFile(std::filesystem::path path)
+    : path_(std::move(path)), temp_(atomic_temp_path(path_)) {
+  out_.open(temp_, std::ios::binary | std::ios::trunc);
+  if (!out_) fail(path_, "create '" + temp_.string() + "'", errno);
+}
+
+AtomicOutputFile::~AtomicOutputFile() {
+  if (finished_) return;
+  out_.close();
+  ::unlink(temp_.c_str());
+}
+
+void AtomicOutputFile::commit() {
+  if (finished_) throw std::logic_error("AtomicOutputFile::commit called twice for " + path_.string());
+  finished_ = true;
+  out_.flush();
+  const bool ok = static_cast<bool>(out_);
+  out_.close();
+  if (!ok || out_.fail()) {
+    ::unlink(temp_.c_str());
+    fail(path_, "write to '" + temp_.string() + "' failed", 0);
+  }
+  try {
+    fsync_path(temp_, path_);
+  } catch (...) {
+    ::unlink(temp_.c_str());
+    throw;
+  }
+  rename_over(temp_, path_);
+}
+
+}  // namespace demcp

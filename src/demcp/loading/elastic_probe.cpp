@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+#include "demcp/loading/elastic_probe.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "demcp/bonds/network.hpp"
+#include "demcp/bonds/parallel_bond.hpp"
+#include "demcp/dynamics/step.hpp"
+
+namespace demcp {
+
+Mat3 love_weber_stress(const System& s) {
+  Mat3 sigma = Mat3::Zero();
+  const Bonds& B = s.bonds;
+  for (std::size_t b = 0; b < B.size(); ++b) {
+    if (B.state[b] != BondState::intact) continue;
+    // Force on i by j is -force_j; branch l = x_j - x_i (its value at the last evaluation).
+    sigma -= B.force_j[b] * B.branch_prev[b].transpose();
+  }
+  sigma /= s.cell.volume();
+  return 0.5 * (sigma + sigma.transpose());
+}
+
+Mat3 voigt_strain(int component, double h) {
+  Mat3 e = Mat3::Zero();
+  static constexpr int pairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+  const int a = pairs[component][0], b = pairs[component][1];
+  if (a == b) {
+    e(a, a) = h;
+  } else {
+    e(a, b) = e(b, a) = 0.5 * h;  // engineering shear γ = 2ε
+  }
+  return e;
+}
+
+namespace {
+Vec6 voigt_stress(const Mat3& s) { return (Vec6() << s(0, 0), s(1, 1), s(2, 2), s(1, 2), s(0, 2), s(0, 1)).finished(); }
+
+double unbalanced_ratio(const System& s) {
+  return s.measures.mean_bond_force > 0 ? s.measures.mean_unbalanced_force / s.measures.mean_bond_force : 0.0;
+}
+}  // namespace
+
+void scale_inertia_to_timestep(System& s, double dt, double safety) {
+  // Per-element stiffness sums as in critical_timestep, then m_i >= 2 K_i (dt/safety)^2 / 2.
+  const Elements& e = s.elements;
+  const double mf = s.model.bond.moment_factor;
+  std::vector<double> k_tr(e.size(), 0.0), k_rot(e.size(), 0.0);
+  const Bonds& B = s.bonds;
+  for (std::uint32_t b = 0; b < B.size(); ++b) {
+    if (B.state[b] != BondState::intact) continue;
+    const BondSection sec = bond_section(B.radius[b]);
+    const double kn = B.kn[b] * sec.area, ks = B.ks[b] * sec.area;
+    const double gap = bond_branch(s, b).norm() - e.radius[B.i[b]] - e.radius[B.j[b]];
+    for (std::uint32_t el : {B.i[b], B.j[b]}) {
+      const double arm = e.radius[el] + 0.5 * gap;
+      k_tr[el] += std::max(kn, ks);
+      k_rot[el] += ks * arm * arm + mf * std::max(B.kn[b] * sec.inertia, B.ks[b] * sec.polar);
+    }
+  }
+  const double step = dt / safety;
+  for (std::size_t el = 0; el < e.size(); ++el) {
+    // Δt_c = √2 √(m/K) >= step  <=>  m >= K step² / 2
+    const double m_min = 0.5 * k_tr[el] * step * step, i_min = 0.5 * k_rot[el] * step * step;
+    s.elements.inv_mass[el] = std::min(s.elements.inv_mass[el], m_min > 0 ? 1.0 / m_min : s.elements.inv_mass[el]);
+    s.elements.inv_inertia[el] =
+        std::min(s.elements.inv_inertia[el], i_min > 0 ? 1.0 / i_min : s.elements.inv_inertia[el]);
+  }
+}
+
+StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSettings& settings) {
+  StiffnessMeasurement out;
+  out.max_relax_steps_used = 0;
+  out.worst_residual = 0;
+  Mat6 C, C0;
+  for (int J = 0; J < 6; ++J) {
+    Vec6 relaxed[2], affine[2];
+    for (int sign = 0; sign < 2; ++sign) {
+      System s = reference;
+      s.model.bond.rules.break_in_tension = s.model.bond.rules.break_in_shear = false;
+      for (Vec3& w : s.elements.omega) w.setZero();
+      for (Vec3& v : s.elements.v) v.setZero();
+      const Mat3 F = Mat3::Identity() + voigt_strain(J, sign == 0 ? settings.strain : -settings.strain);
+      for (Vec3& p : s.elements.x) p = F * p;
+      s.cell.H = F * s.cell.H;
+      evaluate_forces(s, true);
+      affine[sign] = voigt_stress(love_weber_stress(s));
+      int steps = 0;
+      while (unbalanced_ratio(s) > settings.relax_tolerance && steps < settings.max_relax_steps) {
+        for (int k = 0; k < 49; ++k) step(s, false);
+        step(s, true);
+        steps += 50;
+      }
+      out.max_relax_steps_used = std::max(out.max_relax_steps_used, steps);
+      out.worst_residual = std::max(out.worst_residual, unbalanced_ratio(s));
+      relaxed[sign] = voigt_stress(love_weber_stress(s));
+    }
+    C.col(J) = (relaxed[0] - relaxed[1]) / (2.0 * settings.strain);
+    C0.col(J) = (affine[0] - affine[1]) / (2.0 * settings.strain);
+  }
+  out.asymmetry = (C - C.transpose()).norm() / C.norm();
+  out.C = 0.5 * (C + C.transpose());
+  out.C_unrelaxed = 0.5 * (C0 + C0.transpose());
+  return out;
+}
+
+}  // namespace demcp

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+// The elastic probe (MODEL.md §7, THEORY.md §4): a periodic cell, ±h affine strain in each of the six
+// Voigt components, relaxation, Love–Weber stress, central differences give the 6×6 stiffness C.
+#pragma once
+#include "demcp/core/math.hpp"
+#include "demcp/dynamics/system.hpp"
+
+namespace demcp {
+
+// Love–Weber stress (1/V) Σ_b f_b ⊗ l_b over all bonds of the last force evaluation, symmetrised
+// (THEORY.md §1.1); tension positive. V is the periodic cell's volume.
+Mat3 love_weber_stress(const System& s);
+
+// Strain tensor of Voigt component J (0..5: 11,22,33,23,13,12) with engineering shear value h.
+Mat3 voigt_strain(int component, double h);
+
+struct ProbeSettings {
+  double strain = 1e-5;
+  double relax_tolerance = 1e-8;  // stop when mean unbalanced force / mean bond force is below this
+  int max_relax_steps = 20000;
+};
+
+struct StiffnessMeasurement {
+  Mat6 C;             // relaxed, symmetrised (Pa)
+  Mat6 C_unrelaxed;   // affine (Born) part, before relaxation
+  double asymmetry;   // ||C - Cᵀ|| / ||C|| before symmetrisation
+  int max_relax_steps_used;
+  double worst_residual;  // largest final unbalanced-force ratio over the 12 relaxations
+};
+
+// Measures C of a periodic system at rest; the system itself is not changed. Bond failure is off
+// during the probe.
+StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSettings& settings);
+
+// Scales element inertia up so every element's own critical step is at least dt / safety: a static
+// problem's answer does not depend on mass, and equal local steps relax it fastest (THEORY.md §6).
+void scale_inertia_to_timestep(System& s, double dt, double safety);
+
+}  // namespace demcp

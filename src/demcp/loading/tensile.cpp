@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+#include "demcp/loading/tensile.hpp"
+
+#include <algorithm>
+
+#include "demcp/util/error.hpp"
+
+namespace demcp {
+
+namespace {
+double mean_z(const System& s, const std::vector<std::uint32_t>& ids) {
+  double z = 0;
+  for (std::uint32_t e : ids) z += s.elements.x[e].z();
+  return ids.empty() ? 0.0 : z / static_cast<double>(ids.size());
+}
+}  // namespace
+
+TensileRig setup_tensile(System& s, const SpecimenGeometry& g, double velocity, double grip_hold) {
+  TensileRig rig;
+  rig.velocity = velocity;
+  rig.area = g.gauge_area();
+  Elements& e = s.elements;
+  double z_lo = 1e300, z_hi = -1e300, r_max = 0;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    z_lo = std::min(z_lo, e.x[k].z());
+    z_hi = std::max(z_hi, e.x[k].z());
+    r_max = std::max(r_max, e.radius[k]);
+  }
+  // Extensometer marks inside the parallel length: 80 % of the gauge for a dog-bone, half the length otherwise.
+  const double mark = g.shape == SpecimenShape::dogbone ? 0.4 * g.gauge_length : 0.25 * (z_hi - z_lo);
+  for (std::uint32_t k = 0; k < e.size(); ++k) {
+    const double z = e.x[k].z();
+    if (z >= z_hi - grip_hold) {
+      e.motion[k] = Motion::grip_top;
+      rig.grip_top.push_back(k);
+    } else if (z <= z_lo + grip_hold) {
+      e.motion[k] = Motion::grip_bottom;
+      rig.grip_bottom.push_back(k);
+    } else {
+      e.motion[k] = Motion::free;
+    }
+    if (std::abs(z - mark) < r_max) rig.marker_high.push_back(k);
+    if (std::abs(z + mark) < r_max) rig.marker_low.push_back(k);
+  }
+  if (rig.grip_top.empty() || rig.grip_bottom.empty())
+    throw InputError("key 'loading.grip_hold_length': no elements in a grip region; make it longer");
+  if (rig.marker_low.empty() || rig.marker_high.empty())
+    throw InputError("key 'specimen.gauge_length': the extensometer slices contain no elements");
+  for (std::uint32_t k : rig.grip_top) {
+    e.v[k] = Vec3(0, 0, velocity);
+    e.omega[k] = Vec3::Zero();
+  }
+  for (std::uint32_t k : rig.grip_bottom) {
+    e.v[k] = Vec3(0, 0, -velocity);
+    e.omega[k] = Vec3::Zero();
+  }
+  rig.grip_gap0 = mean_z(s, rig.grip_top) - mean_z(s, rig.grip_bottom);
+  rig.gauge0 = mean_z(s, rig.marker_high) - mean_z(s, rig.marker_low);
+  return rig;
+}
+
+TensileReading read_tensile(const System& s, const TensileRig& rig) {
+  TensileReading r;
+  r.grip_strain = (mean_z(s, rig.grip_top) - mean_z(s, rig.grip_bottom)) / rig.grip_gap0 - 1.0;
+  r.strain = (mean_z(s, rig.marker_high) - mean_z(s, rig.marker_low)) / rig.gauge0 - 1.0;
+  // The bonds pull the top grip down and the bottom grip up; the machine's reaction is their opposite.
+  r.stress = 0.5 * (s.measures.grip_force_bottom.z() - s.measures.grip_force_top.z()) / rig.area;
+  return r;
+}
+
+}  // namespace demcp

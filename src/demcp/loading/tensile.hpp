@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// The tensile test (MODEL.md §7): grip regions at fixed opposite axial velocities, stress from the grip
+// reaction over the initial minimum gauge area, strain from a gauge extensometer and from the grips.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "demcp/dynamics/system.hpp"
+#include "demcp/packing/specimen.hpp"
+
+namespace demcp {
+
+struct TensileRig {
+  double velocity = 0;        // axial speed of each grip (m/s)
+  double area = 0;            // initial minimum gauge cross-section (m²)
+  double grip_gap0 = 0;       // initial distance between the grips' centroids (m)
+  double gauge0 = 0;          // initial extensometer length (m)
+  std::vector<std::uint32_t> grip_bottom, grip_top;
+  std::vector<std::uint32_t> marker_low, marker_high;  // the extensometer's two marker slices
+};
+
+struct TensileReading {
+  double strain;       // extensometer (engineering)
+  double grip_strain;  // grip displacement over the initial grip gap
+  double stress;       // mean of both grips' reactions over the initial gauge area (Pa)
+};
+
+// Marks the grip elements (the outer `grip_hold` of each end) and sets their velocities.
+TensileRig setup_tensile(System& s, const SpecimenGeometry& g, double velocity, double grip_hold);
+TensileReading read_tensile(const System& s, const TensileRig& rig);
+
+}  // namespace demcp

@@ -1,0 +1,1 @@
+demcp_add_component(manybody SOURCES local_strain_energy.cpp DEPENDS demcp_analysis)

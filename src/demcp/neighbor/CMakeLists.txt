@@ -1,0 +1,1 @@
+demcp_add_component(neighbor SOURCES pair_search.cpp)

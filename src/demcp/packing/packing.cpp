@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT
+#include "demcp/packing/packing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "demcp/neighbor/pair_search.hpp"
+#include "demcp/util/error.hpp"
+
+namespace demcp {
+
+double uniform01(std::uint64_t& state) {
+  // splitmix64: a fixed, portable sequence.
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+double solid_fraction(const Packing& p) {
+  double v = 0;
+  for (double r : p.radius) v += 4.0 / 3.0 * M_PI * r * r * r;
+  return v / p.cell.volume();
+}
+
+namespace {
+// One Jacobi sweep: every overlapping pair is pushed apart along its line of centres, each element by
+// half the overlap weighted by the other's volume; returns the largest overlap relative to the radii.
+double relax_overlaps(std::vector<Vec3>& x, const std::vector<double>& r, double scale, const Cell& cell,
+                      double r_max, std::vector<Vec3>& shift) {
+  std::fill(shift.begin(), shift.end(), Vec3::Zero());
+  double worst = 0;
+  for_each_pair(x, 2.0 * r_max * scale, cell,
+                [&](std::uint32_t i, std::uint32_t j, const Vec3& branch, const std::array<std::int8_t, 3>&) {
+                  const double d = branch.norm();
+                  const double contact = scale * (r[i] + r[j]);
+                  const double overlap = contact - d;
+                  if (overlap <= 0) return;
+                  worst = std::max(worst, overlap / contact);
+                  const Vec3 n = d > 0 ? Vec3(branch / d) : Vec3(1, 0, 0);
+                  const double vi = r[i] * r[i] * r[i], vj = r[j] * r[j] * r[j];
+                  shift[i] -= (0.5 * overlap * vj / (0.5 * (vi + vj))) * 0.5 * n;
+                  shift[j] += (0.5 * overlap * vi / (0.5 * (vi + vj))) * 0.5 * n;
+                });
+  const Vec3 box = cell.H.diagonal();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] += shift[i];
+    for (int k = 0; k < 3; ++k) x[i][k] -= box[k] * std::floor(x[i][k] / box[k]);
+  }
+  return worst;
+}
+}  // namespace
+
+Packing random_packing(const RandomPackingParams& p) {
+  if (!(p.radius_min > 0) || p.radius_max < p.radius_min)
+    throw InputError("packing: need 0 < radius_min <= radius_max");
+  Packing out;
+  out.cell.periodic = true;
+  out.cell.H = p.box.asDiagonal();
+  const double a = p.radius_min, b = p.radius_max;
+  const double mean_r3 = (a == b) ? a * a * a : (std::pow(b, 4) - std::pow(a, 4)) / (4.0 * (b - a));
+  const double volume = out.cell.volume();
+  const auto n = static_cast<std::size_t>(std::llround(volume * (1.0 - p.porosity) / (4.0 / 3.0 * M_PI * mean_r3)));
+  std::uint64_t rng = p.seed * 0x2545f4914f6cdd1dULL + 12345;
+  out.x.resize(n);
+  out.radius.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) out.x[i][k] = uniform01(rng) * p.box[k];
+    out.radius[i] = a + (b - a) * uniform01(rng);
+  }
+  std::vector<Vec3> shift(n);
+  // Grow from 60 % of full size in 40 stages, relaxing at each, then relax at full size.
+  const int stages = 40;
+  for (int g = 0; g <= stages; ++g) {
+    const double scale = 0.6 + 0.4 * g / stages;
+    for (int it = 0; it < 6; ++it) relax_overlaps(out.x, out.radius, scale, out.cell, b, shift);
+  }
+  for (int it = 0; it < 400; ++it)
+    if (relax_overlaps(out.x, out.radius, 1.0, out.cell, b, shift) < 2e-3) break;
+  return out;
+}
+
+double lattice_constant(LatticeType type, double radius) {
+  switch (type) {
+    case LatticeType::sc: return 2.0 * radius;
+    case LatticeType::fcc: return 2.0 * std::sqrt(2.0) * radius;
+    case LatticeType::bcc: return 4.0 * radius / std::sqrt(3.0);
+  }
+  return 0;
+}
+
+Packing lattice_packing(LatticeType type, double radius, const std::array<int, 3>& cells) {
+  std::vector<Vec3> basis;
+  switch (type) {
+    case LatticeType::sc: basis = {{0, 0, 0}}; break;
+    case LatticeType::fcc: basis = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}}; break;
+    case LatticeType::bcc: basis = {{0, 0, 0}, {0.5, 0.5, 0.5}}; break;
+  }
+  const double a = lattice_constant(type, radius);
+  Packing out;
+  out.cell.periodic = true;
+  out.cell.H = Vec3(cells[0] * a, cells[1] * a, cells[2] * a).asDiagonal();
+  for (int cz = 0; cz < cells[2]; ++cz)
+    for (int cy = 0; cy < cells[1]; ++cy)
+      for (int cx = 0; cx < cells[0]; ++cx)
+        for (const Vec3& f : basis) {
+          // Offset by a quarter cell so no sphere sits exactly on the periodic boundary.
+          out.x.push_back(a * (Vec3(cx, cy, cz) + f + Vec3::Constant(0.25)));
+          out.radius.push_back(radius);
+        }
+  return out;
+}
+
+Packing read_packing_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open packing file (key 'packing.file')");
+  Packing out;
+  std::string line;
+  int line_no = 0;
+  int col[4] = {0, 1, 2, 3};
+  bool csv = false, header_seen = false;
+  auto fail = [&](const std::string& what) {
+    throw InputError(path + ":" + std::to_string(line_no) + ": " + what + " (key 'packing.file')");
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::string norm = line;
+    std::replace(norm.begin(), norm.end(), ',', ' ');
+    if (!header_seen) {
+      header_seen = true;
+      if (line.find(',') != std::string::npos && std::isalpha(static_cast<unsigned char>(line[first]))) {
+        csv = true;
+        std::istringstream hs(norm);
+        std::string name;
+        int k = 0;
+        int found[4] = {-1, -1, -1, -1};
+        while (hs >> name) {
+          std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+          if (name == "x") found[0] = k;
+          else if (name == "y") found[1] = k;
+          else if (name == "z") found[2] = k;
+          else if (name == "radius" || name == "r") found[3] = k;
+          ++k;
+        }
+        for (int c = 0; c < 4; ++c) {
+          if (found[c] < 0) fail("CSV header must name columns x, y, z and radius");
+          col[c] = found[c];
+        }
+        continue;
+      }
+    }
+    std::istringstream ls(norm);
+    std::vector<double> values;
+    std::string token;
+    while (ls >> token) {
+      char* end = nullptr;
+      const double v = std::strtod(token.c_str(), &end);
+      if (end == token.c_str() || *end != '\0') {
+        if (!csv && values.size() >= 4) break;  // Yade exports may carry extra columns (clump ids)
+        fail("'" + token + "' is not a number");
+      }
+      values.push_back(v);
+    }
+    const int need = *std::max_element(col, col + 4) + 1;
+    if (static_cast<int>(values.size()) < need)
+      fail("expected " + std::to_string(need) + " numbers (x y z r), found " + std::to_string(values.size()));
+    const double r = values[static_cast<std::size_t>(col[3])];
+    if (!(r > 0)) fail("radius must be positive, found " + std::to_string(r));
+    out.x.emplace_back(values[static_cast<std::size_t>(col[0])], values[static_cast<std::size_t>(col[1])],
+                       values[static_cast<std::size_t>(col[2])]);
+    out.radius.push_back(r);
+  }
+  if (out.x.empty()) throw InputError(path + ": no elements found (key 'packing.file')");
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (std::size_t i = 0; i < out.x.size(); ++i) {
+    lo = lo.cwiseMin(out.x[i] - Vec3::Constant(out.radius[i]));
+    hi = hi.cwiseMax(out.x[i] + Vec3::Constant(out.radius[i]));
+  }
+  for (Vec3& p : out.x) p -= lo;
+  out.cell.periodic = false;
+  out.cell.H = (hi - lo).asDiagonal();
+  return out;
+}
+
+}  // namespace demcp

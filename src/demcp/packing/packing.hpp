@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// Sphere packings (MODEL.md §2.1): random dense packing in a periodic box, regular lattices, and
+// packings read from other codes' files. A packing is geometry only; bonding happens later.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "demcp/core/cell.hpp"
+#include "demcp/core/math.hpp"
+
+namespace demcp {
+
+struct Packing {
+  std::vector<Vec3> x;
+  std::vector<double> radius;
+  Cell cell;  // periodic box the packing was made in (x inside [0, box))
+};
+
+struct RandomPackingParams {
+  Vec3 box;                 // periodic box edge lengths (m)
+  double radius_min, radius_max;
+  double porosity = 0.36;   // target 1 - solid fraction
+  std::uint64_t seed = 1;
+};
+
+// Random positions at reduced radius, grown to full size while overlaps are relaxed away
+// (frictionless, geometric Jacobi relaxation; deterministic for a given seed).
+Packing random_packing(const RandomPackingParams& p);
+
+enum class LatticeType { sc, fcc, bcc };
+// Touching spheres of the given radius on a periodic lattice of cells[0] x cells[1] x cells[2] cells.
+Packing lattice_packing(LatticeType type, double radius, const std::array<int, 3>& cells);
+double lattice_constant(LatticeType type, double radius);
+
+// Reads `x y z r` per line (Yade SpherePack text export; '#' comments) or a CSV whose header names
+// x, y, z and radius (or r). Errors name the file and line (InputError).
+Packing read_packing_file(const std::string& path);
+
+// Solid fraction of a packing in its box (overlaps ignored).
+double solid_fraction(const Packing& p);
+
+// Uniform double in [0, 1) from a 64-bit generator state, independent of the standard library.
+double uniform01(std::uint64_t& state);
+
+}  // namespace demcp

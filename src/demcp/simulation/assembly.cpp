@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: MIT
+#include "demcp/simulation/assembly.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "demcp/bonds/network.hpp"
+#include "demcp/crystal/grains.hpp"
+#include "demcp/crystal/orientation.hpp"
+#include "demcp/dynamics/step.hpp"
+#include "demcp/neighbor/pair_search.hpp"
+#include "demcp/packing/packing.hpp"
+#include "demcp/util/error.hpp"
+
+namespace demcp {
+
+namespace {
+
+DirectionLaw direction_law_from_config(const Config& c, const std::string& prefix) {
+  const std::string type = c.get_string("anisotropy.type");
+  if (type == "none") return IsotropicDirection{};
+  if (type == "cubic_harmonic") return make_cubic_harmonic_law(c.get_real(prefix + ".beta"));
+  SpheroidDistribution d;
+  d.axes = c.get_string(prefix + ".axes") == "111" ? AxisSet::u111 : AxisSet::u100;
+  d.profile = c.get_string(prefix + ".profile") == "centred" ? SpheroidProfile::centred : SpheroidProfile::lobe;
+  d.combine = c.get_string(prefix + ".combine") == "sum" ? Combiner::sum : Combiner::max;
+  d.a_i = c.get_real(prefix + ".aspect");
+  d.a_j = 1.0;
+  return make_spheroid_law(d);
+}
+
+HardeningScheme hardening_scheme(const std::string& name) {
+  if (name == "self") return HardeningScheme::self;
+  if (name == "neighbour") return HardeningScheme::neighbour;
+  if (name == "next_nearest") return HardeningScheme::next_nearest;
+  if (name == "exponential") return HardeningScheme::exponential;
+  return HardeningScheme::none;
+}
+
+LatticeType lattice_type(const std::string& name) {
+  if (name == "sc") return LatticeType::sc;
+  if (name == "bcc") return LatticeType::bcc;
+  return LatticeType::fcc;
+}
+
+// Reorders a packing along a Morton curve so neighbours in space are neighbours in memory.
+void sort_spatially(Packing& p) {
+  const std::vector<std::uint32_t> order = morton_order(p.x);
+  Packing sorted;
+  sorted.cell = p.cell;
+  sorted.x.reserve(p.x.size());
+  sorted.radius.reserve(p.x.size());
+  for (std::uint32_t k : order) {
+    sorted.x.push_back(p.x[k]);
+    sorted.radius.push_back(p.radius[k]);
+  }
+  p = std::move(sorted);
+}
+
+}  // namespace
+
+Model model_from_config(const Config& c) {
+  Model m;
+  BondModel& b = m.bond;
+  b.modulus = c.get_real("bonds.modulus");
+  b.stiffness_ratio = c.get_real("bonds.stiffness_ratio");
+  b.radius_multiplier = c.get_real("bonds.radius_multiplier");
+  b.moment_factor = c.get_real("bonds.moment_factor");
+  b.moment_contribution = c.get_real("bonds.moment_contribution");
+  b.tensile_strength = c.get_real("bonds.tensile_strength");
+  b.shear_strength = c.get_real("bonds.shear_strength");
+  b.rules.break_in_tension = c.get_bool("bonds.break_in_tension");
+  b.rules.break_in_shear = c.get_bool("bonds.break_in_shear");
+  b.rules.tan_friction = std::tan(c.get_real("bonds.friction_angle_deg") * M_PI / 180.0);
+  b.reform = c.get_bool("bonds.reform");
+  b.reform_limit = c.get_real("bonds.reform_limit");
+  b.gap_tolerance = c.get_real("bonds.gap_tolerance");
+  b.rewiring = c.get_bool("bonds.rewiring");
+  HardeningModel& h = m.hardening;
+  h.scheme = hardening_scheme(c.get_string("hardening.scheme"));
+  h.self_increment = c.get_real("hardening.self_increment");
+  h.neighbour_increment = c.get_real("hardening.neighbour_increment");
+  h.alpha = c.get_real("hardening.alpha");
+  h.h0 = c.get_real("hardening.h0");
+  h.cutoff = c.get_real("hardening.cutoff");
+  m.damping.local = c.get_real("dynamics.damping");
+  m.damping.viscous = c.get_real("dynamics.viscous_damping");
+  m.contact.enabled = c.get_bool("contact.enabled");
+  m.contact.modulus = c.get_real("contact.modulus");
+  m.normal_law = direction_law_from_config(c, "anisotropy.normal");
+  m.shear_law = direction_law_from_config(c, "anisotropy.shear");
+  m.density = c.get_real("material.density");
+  return m;
+}
+
+SpecimenGeometry geometry_from_config(const Config& c) {
+  SpecimenGeometry g;
+  const std::string shape = c.get_string("specimen.shape");
+  g.shape = shape == "cylinder"   ? SpecimenShape::cylinder
+            : shape == "box"      ? SpecimenShape::box
+            : shape == "periodic" ? SpecimenShape::periodic
+                                  : SpecimenShape::dogbone;
+  const double d = c.get_real("specimen.gauge_diameter");
+  auto or_default = [&](const char* key, double fallback) {
+    const double v = c.get_real(key);
+    return v > 0 ? v : fallback;
+  };
+  g.gauge_diameter = d;
+  g.gauge_length = or_default("specimen.gauge_length", 4.0 * d);
+  g.fillet_radius = or_default("specimen.fillet_radius", d);
+  g.grip_diameter = or_default("specimen.grip_diameter", 1.5 * d);
+  g.grip_length = or_default("specimen.grip_length", d);
+  const auto& size = c.get_real_list("specimen.size");
+  g.size = Vec3(size[0], size[1], size[2]);
+  if (g.shape == SpecimenShape::dogbone)
+    c.require(g.grip_diameter > g.gauge_diameter, "specimen.grip_diameter",
+              "must be larger than specimen.gauge_diameter for a dog-bone");
+  return g;
+}
+
+int remove_floaters(System& s, int min_bonds) {
+  int removed_total = 0;
+  for (;;) {
+    const std::vector<int> z = coordination(s);
+    std::vector<std::uint32_t> keep;
+    for (std::uint32_t e = 0; e < s.elements.size(); ++e)
+      if (z[e] >= min_bonds) keep.push_back(e);
+    const int removed = static_cast<int>(s.elements.size() - keep.size());
+    if (removed == 0) break;
+    removed_total += removed;
+    Elements kept;
+    kept.resize(keep.size());
+    for (std::size_t k = 0; k < keep.size(); ++k) {
+      const std::uint32_t e = keep[k];
+      kept.x[k] = s.elements.x[e];
+      kept.radius[k] = s.elements.radius[e];
+      kept.inv_mass[k] = s.elements.inv_mass[e];
+      kept.inv_inertia[k] = s.elements.inv_inertia[e];
+      kept.grain[k] = s.elements.grain[e];
+    }
+    s.elements = std::move(kept);
+    create_bond_network(s);
+  }
+  return removed_total;
+}
+
+Assembly build_assembly(const Config& c) {
+  Assembly a;
+  a.geometry = geometry_from_config(c);
+  System& s = a.system;
+  s.model = model_from_config(c);
+  const std::string type = c.get_string("packing.type");
+  const double r_min = c.get_real("packing.radius_min"), r_max = c.get_real("packing.radius_max");
+  c.require(r_max >= r_min, "packing.radius_max", "must be >= packing.radius_min");
+  const auto seed = static_cast<std::uint64_t>(c.get_int("seed"));
+  const bool periodic = a.geometry.shape == SpecimenShape::periodic;
+
+  Packing packing;
+  if (type == "random") {
+    RandomPackingParams p;
+    p.radius_min = r_min;
+    p.radius_max = r_max;
+    p.porosity = c.get_real("packing.porosity");
+    p.seed = seed;
+    p.box = periodic ? a.geometry.size : Vec3(a.geometry.bounding_box() + Vec3::Constant(4.0 * r_max));
+    packing = random_packing(p);
+  } else if (type == "file") {
+    c.require(!c.get_string("packing.file").empty(), "packing.file", "must name a file when packing.type is file");
+    c.require(!periodic, "specimen.shape", "a packing read from a file is not periodic; use box, cylinder or dogbone");
+    packing = read_packing_file(c.get_string("packing.file"));
+  } else {
+    const auto& cells = c.get_real_list("packing.lattice_cells");
+    const LatticeType lt = lattice_type(type);
+    std::array<int, 3> n{};
+    const double lc = lattice_constant(lt, r_max);
+    const Vec3 box = a.geometry.bounding_box() + Vec3::Constant(2.0 * lc);
+    for (std::size_t k = 0; k < 3; ++k)
+      n[k] = periodic ? static_cast<int>(std::lround(cells[k])) : static_cast<int>(std::ceil(box[static_cast<int>(k)] / lc));
+    packing = lattice_packing(lt, r_max, n);
+  }
+  if (!periodic) packing = carve(packing, a.geometry);
+  if (packing.x.empty())
+    throw InputError("key 'specimen.shape': the specimen contains no elements; check its size against the radii");
+  sort_spatially(packing);
+
+  s.cell = periodic ? packing.cell : Cell{};
+  Elements& e = s.elements;
+  e.resize(packing.x.size());
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    const double r = packing.radius[k];
+    const double mass = s.model.density * 4.0 / 3.0 * M_PI * r * r * r;
+    e.x[k] = packing.x[k];
+    e.radius[k] = r;
+    e.inv_mass[k] = 1.0 / mass;
+    e.inv_inertia[k] = 1.0 / (0.4 * mass * r * r);
+  }
+
+  // Grains: Voronoi cells of random seeds, or of a Neper tessellation's seeds (MODEL.md §2.3).
+  const std::string tess = c.get_string("grains.tess_file");
+  std::vector<Vec3> seeds;
+  std::vector<double> weights;
+  std::vector<Quat> orientations;
+  if (!tess.empty()) {
+    const Tessellation t = read_neper_tess(tess);
+    seeds = t.seeds;
+    weights = t.weights;
+    orientations = t.orientations;
+  } else {
+    const int count = static_cast<int>(c.get_int("grains.count"));
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (const Vec3& p : e.x) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    seeds = count > 1 ? random_grain_seeds(count, lo, hi, seed) : std::vector<Vec3>{Vec3::Zero()};
+    const bool fixed = c.get_string("grains.orientation") == "fixed";
+    const auto& eu = c.get_real_list("grains.euler_deg");
+    for (std::size_t g = 0; g < seeds.size(); ++g)
+      orientations.push_back(fixed ? quat_from_bunge(eu[0] * M_PI / 180, eu[1] * M_PI / 180, eu[2] * M_PI / 180)
+                                   : random_orientation(seed, g));
+  }
+  if (seeds.size() > 1) {
+    const std::vector<int> grain = assign_grains(e.x, seeds, weights);
+    for (std::size_t k = 0; k < e.size(); ++k) e.grain[k] = grain[k];
+  }
+  s.model.grain_g.clear();
+  for (const Quat& q : orientations) s.model.grain_g.push_back(sample_to_crystal(q));
+
+  create_bond_network(s);
+  if (!periodic) a.floaters_removed = remove_floaters(s, 3);
+  if (s.bonds.size() == 0)
+    throw InputError("key 'bonds.gap_tolerance': no bonds were formed; increase it or check the packing");
+  a.critical_dt = critical_timestep(s);
+  const double dt_user = c.get_real("dynamics.timestep");
+  s.dt = dt_user > 0 ? dt_user : c.get_real("dynamics.safety_factor") * a.critical_dt;
+  for (std::size_t k = 0; k < e.size(); ++k) e.x_ref[k] = e.x[k];
+  return a;
+}
+
+}  // namespace demcp

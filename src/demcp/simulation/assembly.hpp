@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// From a configuration to a ready System (MODEL.md §2): packing, specimen, grains, bonds, time step.
+#pragma once
+#include "demcp/config/config.hpp"
+#include "demcp/dynamics/system.hpp"
+#include "demcp/packing/specimen.hpp"
+
+namespace demcp {
+
+struct Assembly {
+  System system;
+  SpecimenGeometry geometry;
+  int floaters_removed = 0;
+  double critical_dt = 0;
+};
+
+// The laws and their parameters from the configuration (no geometry).
+Model model_from_config(const Config& config);
+SpecimenGeometry geometry_from_config(const Config& config);
+
+// Builds the whole assembly; throws InputError for inconsistent keys.
+Assembly build_assembly(const Config& config);
+
+// Removes elements with fewer than `min_bonds` bonds, repeatedly, and rebuilds the bond network.
+int remove_floaters(System& s, int min_bonds);
+
+}  // namespace demcp

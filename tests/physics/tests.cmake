@@ -1,0 +1,1 @@
+demcp_add_test(test_lattice_elastic SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_lattice_elastic.cpp LIBS demcp_loading)

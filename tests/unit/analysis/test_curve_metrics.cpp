@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+// Curve metrics (MODEL.md §8) on an analytic bilinear tensile curve with a linear drop: every
+// metric has a closed form, and linear interpolation is exact on the linear pieces it uses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "demcp/analysis/curve_metrics.hpp"
+
+namespace demcp {
+namespace {
+
+constexpr double E = 200e9;          // Pa
+constexpr double eps_kink = 0.001;   // end of the elastic line
+constexpr double H = 2e9;            // hardening slope (Pa)
+constexpr double eps_peak = 0.08;
+constexpr double eps_zero = 0.09;    // stress reaches zero here and stays there
+constexpr double sigma_kink = E * eps_kink;
+constexpr double sigma_peak = sigma_kink + H * (eps_peak - eps_kink);
+
+double bilinear(double eps) {
+  if (eps <= eps_kink) return E * eps;
+  if (eps <= eps_peak) return sigma_kink + H * (eps - eps_kink);
+  if (eps <= eps_zero) return sigma_peak * (eps_zero - eps) / (eps_zero - eps_peak);
+  return 0.0;
+}
+
+struct Curve {
+  std::vector<double> strain, stress;
+};
+
+// Irregular sampling (spacing 0.5–1.5e-5) with the peak strain itself sampled, as a recorded
+// test contains its own maximum. The sample spacing never lines up with the crossings.
+Curve sample(double (*law)(double)) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> step(0.5e-5, 1.5e-5);
+  Curve c;
+  bool peak_done = false;
+  for (double eps = 0.0; eps < 0.095; eps += step(rng)) {
+    if (!peak_done && eps > eps_peak) {
+      c.strain.push_back(eps_peak);
+      c.stress.push_back(law(eps_peak));
+      peak_done = true;
+    }
+    c.strain.push_back(eps);
+    c.stress.push_back(law(eps));
+  }
+  return c;
+}
+
+TEST(CurveMetrics, BilinearCurveRecoversAllMetrics) {
+  const Curve c = sample(bilinear);
+  const CurveMetrics m = compute_curve_metrics(c.strain, c.stress, 0.5);
+  // Fit window σ ≤ 0.3σ_peak lies on the elastic line: exact up to round-off.
+  EXPECT_NEAR(m.youngs_modulus, E, 1e-9 * E);
+  // Offset line σ = E(ε − 0.002) meets the hardening line σ_k + H(ε − ε_k) at
+  // ε* = (σ_k − Hε_k + 0.002E)/(E − H), far from the kink, so both neighbours are on that line.
+  const double eps_y = (sigma_kink - H * eps_kink + 0.002 * E) / (E - H);
+  const double sigma_y = E * (eps_y - 0.002);
+  ASSERT_TRUE(m.yield_stress.has_value());
+  EXPECT_NEAR(*m.yield_stress, sigma_y, 1e-9 * sigma_y);
+  ASSERT_TRUE(m.yield_strain.has_value());
+  EXPECT_NEAR(*m.yield_strain, eps_y, 1e-9 * eps_y);
+  EXPECT_NEAR(m.ultimate_stress, sigma_peak, 1e-12 * sigma_peak);
+  EXPECT_DOUBLE_EQ(m.strain_at_ultimate, eps_peak);
+  // Half the peak on the linear drop: ε = ε_p + ½(ε_0 − ε_p).
+  ASSERT_TRUE(m.strain_at_fracture.has_value());
+  EXPECT_NEAR(*m.strain_at_fracture, eps_peak + 0.5 * (eps_zero - eps_peak), 1e-9 * eps_zero);
+}
+
+TEST(CurveMetrics, FractureLevelFollowsDropFraction) {
+  const Curve c = sample(bilinear);
+  for (double f : {0.9, 0.2, 0.05}) {
+    const auto eps_f = strain_at_fracture(c.strain, c.stress, f);
+    ASSERT_TRUE(eps_f.has_value());
+    EXPECT_NEAR(*eps_f, eps_peak + (1 - f) * (eps_zero - eps_peak), 1e-9 * eps_zero);
+  }
+  // The drop ends at zero stress, never below it.
+  EXPECT_FALSE(strain_at_fracture(c.strain, c.stress, 0.0).has_value());
+}
+
+// A curve that hardens to the end has no fracture; a purely elastic one has no offset yield.
+TEST(CurveMetrics, NoFractureAndNoYieldWhenAbsent) {
+  const Curve hardening = sample([](double eps) {
+    return eps <= eps_kink ? E * eps : sigma_kink + H * (eps - eps_kink);
+  });
+  EXPECT_FALSE(strain_at_fracture(hardening.strain, hardening.stress, 0.5).has_value());
+  const Curve elastic = sample([](double eps) { return E * eps; });
+  EXPECT_FALSE(offset_yield(elastic.strain, elastic.stress, E).has_value());
+  EXPECT_FALSE(offset_yield(elastic.strain, elastic.stress, std::nan("")).has_value());
+}
+
+// The fitted line has a free intercept: a preload σ_0 does not bias the slope.
+TEST(CurveMetrics, ModulusIgnoresPreload) {
+  const Curve c = sample([](double eps) { return 5e6 + bilinear(eps); });
+  EXPECT_NEAR(youngs_modulus(c.strain, c.stress), E, 1e-9 * E);
+}
+
+// Only the initial part counts: a fit window reaching into the hardening branch would bias E low,
+// and a window with fewer than 3 samples gives NaN.
+TEST(CurveMetrics, ModulusWindow) {
+  const Curve c = sample(bilinear);
+  EXPECT_LT(youngs_modulus(c.strain, c.stress, 0.9), 0.5 * E);
+  const std::vector<double> strain = {0.0, 0.0005, 0.001, 0.01, 0.02};
+  std::vector<double> stress;
+  for (double e : strain) stress.push_back(bilinear(e));
+  EXPECT_TRUE(std::isnan(youngs_modulus(strain, stress, 0.3)));
+  const std::vector<double> two = {0.0, 1e-4};
+  EXPECT_TRUE(std::isnan(youngs_modulus(two, two)));
+}
+
+TEST(CurveMetrics, MismatchedLengthsThrow) {
+  const std::vector<double> a = {0.0, 1.0, 2.0}, b = {0.0, 1.0};
+  EXPECT_THROW(compute_curve_metrics(a, b, 0.5), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace demcp

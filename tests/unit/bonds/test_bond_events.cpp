@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: MIT
+// Failure exactly at σ_c and τ_c; reformation below δ_max and permanent failure beyond it (MODEL.md §5);
+// hardening increments of the three schemes.
+#include <gtest/gtest.h>
+
+#include "../../support/systems.hpp"
+#include "demcp/bonds/events.hpp"
+#include "demcp/bonds/failure.hpp"
+#include "demcp/dynamics/step.hpp"
+
+using namespace demcp;
+
+TEST(BondFailure, TensionExactlyAtStrength) {
+  StrengthRules rules;
+  EXPECT_EQ(failure_mode(rules, 100.0, 0.0, 100.0, 100.0, 1e9), FailureMode::tension);
+  EXPECT_EQ(failure_mode(rules, std::nextafter(100.0, 0.0), 0.0, 100.0, 100.0, 1e9), FailureMode::none);
+  rules.break_in_tension = false;
+  EXPECT_EQ(failure_mode(rules, 1e12, 0.0, 1e12, 100.0, 1e9), FailureMode::none);
+}
+
+TEST(BondFailure, ShearExactlyAtStrengthWithFriction) {
+  StrengthRules rules;
+  rules.tan_friction = 0.5;
+  // τ_c = c - (F_n/A) tan φ: compression (negative normal stress) raises the shear limit.
+  EXPECT_EQ(failure_mode(rules, -40.0, 70.0, -40.0, 1e9, 50.0), FailureMode::shear);
+  EXPECT_EQ(failure_mode(rules, -40.0, std::nextafter(70.0, 0.0), -40.0, 1e9, 50.0), FailureMode::none);
+  rules.break_in_shear = false;
+  EXPECT_EQ(failure_mode(rules, 0.0, 1e12, 0.0, 1e9, 50.0), FailureMode::none);
+}
+
+
+TEST(BondEvents, ReformsBelowDeltaMaxAndFailsForGoodBeyond) {
+  // δ_max = reform_limit × mean radius = 0.2 × 0.5 = 0.1.
+  const double opening = 0.05;
+  {
+    System s = fixtures::bonded_pair(0.5);
+    s.model.bond.reform_limit = 0.2;
+    const double kn_area = s.bonds.kn[0];
+    s.bonds.tensile_strength[0] = 0.5 * kn_area * opening;  // below the stress this opening gives
+    s.elements.x[1].x() += opening;
+    evaluate_forces(s, false);
+    ASSERT_EQ(s.bonds.failing[0], static_cast<std::uint8_t>(FailureMode::tension));
+    s.events = {0};
+    apply_bond_events(s);
+    EXPECT_EQ(s.bonds.state[0], BondState::intact);
+    EXPECT_EQ(s.bonds.times_reformed[0], 1);
+    EXPECT_EQ(s.counters.reformed, 1u);
+    EXPECT_EQ(s.counters.broken_tension, 1u);
+    EXPECT_DOUBLE_EQ(s.bonds.rest_length[0], 1.0 + opening);  // re-created stress-free where it is
+    evaluate_forces(s, false);
+    EXPECT_NEAR(s.bonds.fn[0], 0.0, 1e-12);
+  }
+  {
+    System s = fixtures::bonded_pair(0.5);
+    s.model.bond.reform_limit = 0.2;
+    const double big = 0.15;  // beyond δ_max = 0.1
+    s.bonds.tensile_strength[0] = 0.5 * s.bonds.kn[0] * big;
+    s.elements.x[1].x() += big;
+    evaluate_forces(s, false);
+    s.events = {0};
+    apply_bond_events(s);
+    EXPECT_EQ(s.bonds.state[0], BondState::failed);
+    EXPECT_EQ(s.counters.failed_permanently, 1u);
+    evaluate_forces(s, false);
+    EXPECT_EQ(s.elements.force[1].norm(), 0.0);  // a failed bond carries nothing
+  }
+}
+
+TEST(BondEvents, ReformLimitMeasuresAccumulatedSlip) {
+  EXPECT_TRUE(may_reform(0.0, 0.099, 0.1));
+  EXPECT_FALSE(may_reform(0.0, 0.1, 0.1));
+  EXPECT_FALSE(may_reform(0.1, 0.0, 0.1));
+}
+
+TEST(Hardening, ExponentialDecayAndReach) {
+  // h = h0 exp(-α d/d̄): one diameter away with α = 2 gives 0.016 e^-2 (PAPER_NOTES.md §5.2).
+  EXPECT_NEAR(exponential_hardening(0.016, 2.0, 1.0, 1.0, 1e-5), 0.016 * std::exp(-2.0), 1e-15);
+  const double reach = exponential_hardening_reach(0.016, 2.0, 1.0, 1e-5);
+  EXPECT_NEAR(exponential_hardening(0.016, 2.0, reach * (1 - 1e-9), 1.0, 1e-5), 1e-5, 1e-12);
+  EXPECT_EQ(exponential_hardening(0.016, 2.0, reach * (1 + 1e-6), 1.0, 1e-5), 0.0);
+}
+
+TEST(Hardening, NeighbourSchemeHardensSharedElementBondsOnly) {
+  // A 4-element chain 0-1-2-3: bonds b0(0,1), b1(1,2), b2(2,3). Reforming b0 hardens b0 by h_self and
+  // b1 (shares element 1) by h1; b2 only in the next-nearest variant.
+  for (const auto scheme : {HardeningScheme::neighbour, HardeningScheme::next_nearest}) {
+    System s;
+    s.elements.resize(4);
+    for (int k = 0; k < 4; ++k) {
+      s.elements.x[static_cast<std::size_t>(k)] = Vec3(k, 0, 0);
+      s.elements.radius[static_cast<std::size_t>(k)] = 0.5;
+    }
+    fixtures::set_unit_masses(s);
+    s.model.bond.radius_multiplier = 1.0;
+    add_bond(s, 0, 1, {0, 0, 0});
+    add_bond(s, 1, 2, {0, 0, 0});
+    add_bond(s, 2, 3, {0, 0, 0});
+    build_adjacency(s);
+    s.model.hardening.scheme = scheme;
+    const double c = s.bonds.shear_strength[0];
+    harden_around(s, 0);
+    EXPECT_DOUBLE_EQ(s.bonds.shear_strength[0], c * 1.016);
+    EXPECT_DOUBLE_EQ(s.bonds.shear_strength[1], c * 1.002);
+    EXPECT_DOUBLE_EQ(s.bonds.shear_strength[2], scheme == HardeningScheme::next_nearest ? c * 1.002 : c);
+  }
+}
