@@ -92,16 +92,28 @@ void damp_forces(System& s, bool measure) {
   const double alpha = s.model.damping.local;
   const double viscous = s.model.damping.viscous;
   const auto n = static_cast<std::ptrdiff_t>(e.size());
-  double unbalanced = 0;
-  std::size_t free_count = 0;
-#pragma omp parallel for schedule(static) if (n > 4096) reduction(+ : unbalanced, free_count)
+  if (measure) {
+    // Serial sums in index order, so the reported figures are the same bits for any thread count.
+    double unbalanced = 0, bond_force = 0;
+    std::size_t free_count = 0, intact = 0;
+    for (std::size_t el = 0; el < e.size(); ++el)
+      if (e.motion[el] == Motion::free) {
+        unbalanced += e.force[el].norm();
+        ++free_count;
+      }
+    const Bonds& B = s.bonds;
+    for (std::size_t b = 0; b < B.size(); ++b)
+      if (B.state[b] == BondState::intact) {
+        bond_force += B.force_j[b].norm();
+        ++intact;
+      }
+    s.measures.mean_unbalanced_force = free_count ? unbalanced / static_cast<double>(free_count) : 0.0;
+    s.measures.mean_bond_force = intact ? bond_force / static_cast<double>(intact) : 0.0;
+  }
+#pragma omp parallel for schedule(static) if (n > 4096)
   for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
     const auto el = static_cast<std::size_t>(ei);
     if (e.motion[el] != Motion::free) continue;
-    if (measure) {
-      unbalanced += e.force[el].norm();
-      ++free_count;
-    }
     Vec3 f = e.force[el], t = e.torque[el];
     if (viscous > 0) {
       f -= viscous * e.v[el] / e.inv_mass[el];
@@ -109,22 +121,6 @@ void damp_forces(System& s, bool measure) {
     }
     e.force[el] = damped_force(f, e.v[el], alpha);
     e.torque[el] = damped_force(t, e.omega[el], alpha);
-  }
-  if (measure) {
-    // A reduction's summation order depends on the thread count, so these two figures are reported
-    // but never fed back into the dynamics.
-    double bond_force = 0;
-    std::size_t intact = 0;
-    const Bonds& B = s.bonds;
-    const auto nb = static_cast<std::ptrdiff_t>(B.size());
-#pragma omp parallel for schedule(static) if (n > 4096) reduction(+ : bond_force, intact)
-    for (std::ptrdiff_t b = 0; b < nb; ++b)
-      if (B.state[static_cast<std::size_t>(b)] == BondState::intact) {
-        bond_force += B.force_j[static_cast<std::size_t>(b)].norm();
-        ++intact;
-      }
-    s.measures.mean_unbalanced_force = free_count ? unbalanced / static_cast<double>(free_count) : 0.0;
-    s.measures.mean_bond_force = intact ? bond_force / static_cast<double>(intact) : 0.0;
   }
 }
 

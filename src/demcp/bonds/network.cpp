@@ -5,6 +5,14 @@
 
 namespace demcp {
 
+void reserve_bonds(Bonds& B, std::size_t n) {
+  B.i.reserve(n); B.j.reserve(n); B.image.reserve(n); B.gap0.reserve(n); B.kn.reserve(n); B.ks.reserve(n);
+  B.radius.reserve(n); B.tensile_strength.reserve(n); B.shear_strength.reserve(n); B.rest_length.reserve(n);
+  B.branch_prev.reserve(n); B.fn.reserve(n); B.fs.reserve(n); B.mt.reserve(n); B.mb.reserve(n);
+  B.slip.reserve(n); B.times_reformed.reserve(n); B.state.reserve(n); B.force_j.reserve(n);
+  B.torque_i.reserve(n); B.torque_j.reserve(n); B.failing.reserve(n);
+}
+
 BondStiffness bond_stiffness(const System& s, std::uint32_t a, std::uint32_t b, const Vec3& n_lab) {
   const Model& m = s.model;
   const double kn0 = m.bond.modulus / (s.elements.radius[a] + s.elements.radius[b]);
@@ -76,13 +84,16 @@ void create_bond_network(System& s) {
   const double r_max = e.size() ? *std::max_element(e.radius.begin(), e.radius.end()) : 0.0;
   const double tol = s.model.bond.gap_tolerance;
   const double cutoff = 2.0 * r_max * (1.0 + 0.5 * tol) * (1.0 + 1e-9);
+  std::vector<PairCandidate> bonded;
   for (const PairCandidate& p : find_pairs(e.x, cutoff, s.cell)) {
     const double ri = e.radius[p.i], rj = e.radius[p.j];
     Vec3 branch = e.x[p.j] - e.x[p.i];
     if (s.cell.periodic) branch += s.cell.shift(p.image);
     const double gap = branch.norm() - ri - rj;
-    if (gap <= tol * 0.5 * (ri + rj) * (1.0 + 1e-9)) add_bond(s, p.i, p.j, p.image);
+    if (gap <= tol * 0.5 * (ri + rj) * (1.0 + 1e-9)) bonded.push_back(p);
   }
+  reserve_bonds(s.bonds, bonded.size());
+  for (const PairCandidate& p : bonded) add_bond(s, p.i, p.j, p.image);
   build_adjacency(s);
 }
 

@@ -26,6 +26,9 @@ std::uint32_t add_bond(System& s, std::uint32_t i, std::uint32_t j, const std::a
 // stiffness from its current direction in the crystal frame of its grains.
 void reset_bond(System& s, std::uint32_t b);
 
+// Reserves room for n bonds in every bond array (growing by push_back would double the memory).
+void reserve_bonds(Bonds& bonds, std::size_t n);
+
 // Recomputes the per-element bond lists; call after bonds are added.
 void build_adjacency(System& s);
 

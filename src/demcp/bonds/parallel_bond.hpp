@@ -51,19 +51,41 @@ struct ParallelBondOutput {
   double sigma, tau;  // rim stresses (Pa)
 };
 
-// Rotation taking unit vector u to unit vector w, applied to v (Rodrigues, no trigonometry).
-inline Vec3 rotate_between(const Vec3& u, const Vec3& w, const Vec3& v) {
+// Rotation matrix taking unit vector u to unit vector w (Rodrigues, no trigonometry).
+inline Mat3 rotation_between(const Vec3& u, const Vec3& w) {
   const Vec3 k = u.cross(w);
   const double c = u.dot(w);
-  if (c <= -1.0 + 1e-12) return -v;  // antiparallel: not reachable within one step
-  return v * c + k.cross(v) + k * (k.dot(v) / (1.0 + c));
+  if (c <= -1.0 + 1e-12) return -Mat3::Identity();  // antiparallel: not reachable within one step
+  Mat3 r = (k / (1.0 + c)) * k.transpose();
+  r.diagonal().array() += c;
+  r(0, 1) -= k.z(); r(1, 0) += k.z();
+  r(0, 2) += k.y(); r(2, 0) -= k.y();
+  r(1, 2) -= k.x(); r(2, 1) += k.x();
+  return r;
 }
 
-// Rotation by angle about unit axis, applied to v.
-inline Vec3 rotate_about(const Vec3& axis, double angle, const Vec3& v) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return v * c + axis.cross(v) * s + axis * (axis.dot(v) * (1.0 - c));
+// Rotation matrix by angle about a unit axis. Per-step spins are tiny (ω dt ~ 1e-6), where the Taylor
+// series is exact to round-off and much cheaper than sin and cos.
+inline Mat3 rotation_about(const Vec3& axis, double angle) {
+  double c, s;
+  const double a2 = angle * angle;
+  if (a2 < 1e-6) {
+    c = 1.0 - 0.5 * a2 * (1.0 - a2 / 12.0);
+    s = angle * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0));
+  } else {
+    c = std::cos(angle);
+    s = std::sin(angle);
+  }
+  Mat3 r = ((1.0 - c) * axis) * axis.transpose();
+  r.diagonal().array() += c;
+  const Vec3 a = s * axis;
+  r(0, 1) -= a.z(); r(1, 0) += a.z();
+  r(0, 2) += a.y(); r(2, 0) -= a.y();
+  r(1, 2) -= a.x(); r(2, 1) += a.x();
+  return r;
 }
+
+inline Vec3 rotate_about(const Vec3& axis, double angle, const Vec3& v) { return rotation_about(axis, angle) * v; }
 
 // Elastic energy stored in the bond's springs (J).
 inline double parallel_bond_energy(const ParallelBondParams& p, const ParallelBondState& s) {
@@ -87,8 +109,9 @@ inline ParallelBondOutput evaluate_parallel_bond(const ParallelBondParams& p, co
   // Carry the stored shear force, bending moment and slip with the bond frame: tilt n_prev -> n,
   // then spin about n by the mean twist of the two elements.
   const double spin = 0.5 * (in.dtheta_i + in.dtheta_j).dot(n);
+  const Mat3 frame_rotation = rotation_about(n, spin) * rotation_between(n_prev, n);
   auto carry = [&](const Vec3& v) {
-    Vec3 r = rotate_about(n, spin, rotate_between(n_prev, n, v));
+    const Vec3 r = frame_rotation * v;
     return Vec3(r - n * n.dot(r));  // remove round-off drift out of the contact plane
   };
   ParallelBondOutput out;

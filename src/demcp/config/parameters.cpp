@@ -189,8 +189,9 @@ const std::vector<ParamSpec>& parameter_table() {
        .max_exclusive = true,
        .doc = "α of the PFC local damping F_d = −α|F|sign(v), per component of forces and "
               "moments (MODEL.md §6)."},
-      {.key = "dynamics.viscous_damping", .type = real, .default_value = "0", .min = 0,
-       .doc = "Viscous damping as a fraction of critical damping; 0 switches it off."},
+      {.key = "dynamics.viscous_damping", .type = real, .unit = "1/s", .default_value = "0", .min = 0,
+       .doc = "Viscous damping rate c: each element feels F = −c m v and M = −c I ω, on top of "
+              "local damping; 0 switches it off."},
       {.key = "dynamics.safety_factor", .type = real, .default_value = "0.5", .min = 0, .max = 1,
        .min_exclusive = true,
        .doc = "Time step as a fraction of the critical step (THEORY.md §6)."},
@@ -205,6 +206,10 @@ const std::vector<ParamSpec>& parameter_table() {
 
       {.key = "loading.velocity", .type = real, .unit = "m/s", .default_value = "5.0", .min = 0,
        .doc = "Axial speed of each grip; the two grips move apart in opposite directions."},
+      {.key = "loading.ramp_time", .type = real, .unit = "s", .default_value = "0", .min = 0,
+       .doc = "The grips accelerate smoothly (half a cosine) to full speed over this time, so no shock "
+              "wave starts the test; 0 means three wave transits of the specimen, L/sqrt(E/rho) with E "
+              "the bond modulus."},
       {.key = "loading.max_strain", .type = real, .default_value = "0.1", .min = 0,
        .min_exclusive = true,
        .doc = "The test stops when the strain reaches this value."},
@@ -214,7 +219,7 @@ const std::vector<ParamSpec>& parameter_table() {
       {.key = "loading.grip_hold_length", .type = real, .unit = "m", .default_value = "0",
        .min = 0,
        .doc = "Axial length of each end region whose elements move with the grip; 0 means half "
-              "the grip length."},
+              "the grip length for a dog-bone and 2.5 maximum radii otherwise."},
       {.key = "loading.max_steps", .type = integer, .default_value = "0", .min = 0,
        .doc = "The run stops after this many time steps (like --max-steps); 0 means no limit."},
 

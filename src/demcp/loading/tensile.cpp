@@ -2,6 +2,7 @@
 #include "demcp/loading/tensile.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "demcp/util/error.hpp"
 
@@ -15,9 +16,10 @@ double mean_z(const System& s, const std::vector<std::uint32_t>& ids) {
 }
 }  // namespace
 
-TensileRig setup_tensile(System& s, const SpecimenGeometry& g, double velocity, double grip_hold) {
+TensileRig setup_tensile(System& s, const SpecimenGeometry& g, double velocity, double grip_hold, double ramp_time) {
   TensileRig rig;
   rig.velocity = velocity;
+  rig.ramp_time = ramp_time;
   rig.area = g.gauge_area();
   Elements& e = s.elements;
   double z_lo = 1e300, z_hi = -1e300, r_max = 0;
@@ -46,17 +48,24 @@ TensileRig setup_tensile(System& s, const SpecimenGeometry& g, double velocity, 
     throw InputError("key 'loading.grip_hold_length': no elements in a grip region; make it longer");
   if (rig.marker_low.empty() || rig.marker_high.empty())
     throw InputError("key 'specimen.gauge_length': the extensometer slices contain no elements");
-  for (std::uint32_t k : rig.grip_top) {
-    e.v[k] = Vec3(0, 0, velocity);
-    e.omega[k] = Vec3::Zero();
-  }
-  for (std::uint32_t k : rig.grip_bottom) {
-    e.v[k] = Vec3(0, 0, -velocity);
-    e.omega[k] = Vec3::Zero();
-  }
+  for (std::uint32_t k : rig.grip_top) e.omega[k] = Vec3::Zero();
+  for (std::uint32_t k : rig.grip_bottom) e.omega[k] = Vec3::Zero();
+  drive_grips(s, rig);
   rig.grip_gap0 = mean_z(s, rig.grip_top) - mean_z(s, rig.grip_bottom);
   rig.gauge0 = mean_z(s, rig.marker_high) - mean_z(s, rig.marker_low);
   return rig;
+}
+
+double grip_speed(const TensileRig& rig, double t) {
+  if (t >= rig.ramp_time) return rig.velocity;
+  return rig.velocity * 0.5 * (1.0 - std::cos(M_PI * t / rig.ramp_time));
+}
+
+void drive_grips(System& s, const TensileRig& rig) {
+  // Velocity at mid-step, so the drift moves each grip by exactly the integral of the ramp to O(dt³).
+  const double v = grip_speed(rig, s.time + 0.5 * s.dt);
+  for (std::uint32_t k : rig.grip_top) s.elements.v[k] = Vec3(0, 0, v);
+  for (std::uint32_t k : rig.grip_bottom) s.elements.v[k] = Vec3(0, 0, -v);
 }
 
 TensileReading read_tensile(const System& s, const TensileRig& rig) {

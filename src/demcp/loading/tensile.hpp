@@ -11,7 +11,8 @@
 namespace demcp {
 
 struct TensileRig {
-  double velocity = 0;        // axial speed of each grip (m/s)
+  double velocity = 0;        // full axial speed of each grip (m/s)
+  double ramp_time = 0;       // time to reach full speed (s)
   double area = 0;            // initial minimum gauge cross-section (m²)
   double grip_gap0 = 0;       // initial distance between the grips' centroids (m)
   double gauge0 = 0;          // initial extensometer length (m)
@@ -26,7 +27,13 @@ struct TensileReading {
 };
 
 // Marks the grip elements (the outer `grip_hold` of each end) and sets their velocities.
-TensileRig setup_tensile(System& s, const SpecimenGeometry& g, double velocity, double grip_hold);
+TensileRig setup_tensile(System& s, const SpecimenGeometry& g, double velocity, double grip_hold,
+                         double ramp_time = 0);
 TensileReading read_tensile(const System& s, const TensileRig& rig);
+
+// Grip speed at time t: a half-cosine ramp from 0 to the full speed over ramp_time, then constant.
+double grip_speed(const TensileRig& rig, double t);
+// Sets the grip elements' velocities for the coming step (the loading stage of the run loop).
+void drive_grips(System& s, const TensileRig& rig);
 
 }  // namespace demcp

@@ -27,29 +27,28 @@ double solid_fraction(const Packing& p) {
 }
 
 namespace {
-// One Jacobi sweep: every overlapping pair is pushed apart along its line of centres, each element by
-// half the overlap weighted by the other's volume; returns the largest overlap relative to the radii.
+// One Gauss–Seidel sweep: each overlapping pair, in the fixed order of the cell walk, is pushed apart
+// along its line of centres at once, shared inversely to volume; returns the largest overlap relative
+// to the contact distance. Updating in place converges far faster than a Jacobi sweep near jamming.
 double relax_overlaps(std::vector<Vec3>& x, const std::vector<double>& r, double scale, const Cell& cell,
-                      double r_max, std::vector<Vec3>& shift) {
-  std::fill(shift.begin(), shift.end(), Vec3::Zero());
+                      double r_max) {
   double worst = 0;
-  for_each_pair(x, 2.0 * r_max * scale, cell,
+  const std::vector<Vec3>& positions = x;
+  for_each_pair(positions, 2.0 * r_max * scale, cell,
                 [&](std::uint32_t i, std::uint32_t j, const Vec3& branch, const std::array<std::int8_t, 3>&) {
-                  const double d = branch.norm();
                   const double contact = scale * (r[i] + r[j]);
+                  const double d = branch.norm();
                   const double overlap = contact - d;
                   if (overlap <= 0) return;
                   worst = std::max(worst, overlap / contact);
                   const Vec3 n = d > 0 ? Vec3(branch / d) : Vec3(1, 0, 0);
                   const double vi = r[i] * r[i] * r[i], vj = r[j] * r[j] * r[j];
-                  shift[i] -= (0.5 * overlap * vj / (0.5 * (vi + vj))) * 0.5 * n;
-                  shift[j] += (0.5 * overlap * vi / (0.5 * (vi + vj))) * 0.5 * n;
+                  x[i] -= (overlap * vj / (vi + vj)) * n;
+                  x[j] += (overlap * vi / (vi + vj)) * n;
                 });
   const Vec3 box = cell.H.diagonal();
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    x[i] += shift[i];
-    for (int k = 0; k < 3; ++k) x[i][k] -= box[k] * std::floor(x[i][k] / box[k]);
-  }
+  for (Vec3& p : x)
+    for (int k = 0; k < 3; ++k) p[k] -= box[k] * std::floor(p[k] / box[k]);
   return worst;
 }
 }  // namespace
@@ -71,15 +70,17 @@ Packing random_packing(const RandomPackingParams& p) {
     for (int k = 0; k < 3; ++k) out.x[i][k] = uniform01(rng) * p.box[k];
     out.radius[i] = a + (b - a) * uniform01(rng);
   }
-  std::vector<Vec3> shift(n);
-  // Grow from 60 % of full size in 40 stages, relaxing at each, then relax at full size.
-  const int stages = 40;
+  // Grow from 60 % of full size in 20 stages, relaxing at each, then relax at full size for at most
+  // 50 more sweeps (or until the largest overlap is below 0.5 % of the contact distance). Near jamming a
+  // few pairs keep overlaps of a few per cent; bonds are made stress-free at the packed geometry, so
+  // these residual overlaps (MODEL.md §2.1) carry no force.
+  const int stages = 20;
   for (int g = 0; g <= stages; ++g) {
     const double scale = 0.6 + 0.4 * g / stages;
-    for (int it = 0; it < 6; ++it) relax_overlaps(out.x, out.radius, scale, out.cell, b, shift);
+    for (int it = 0; it < 4; ++it) relax_overlaps(out.x, out.radius, scale, out.cell, b);
   }
-  for (int it = 0; it < 400; ++it)
-    if (relax_overlaps(out.x, out.radius, 1.0, out.cell, b, shift) < 2e-3) break;
+  for (int it = 0; it < 50; ++it)
+    if (relax_overlaps(out.x, out.radius, 1.0, out.cell, b) < 5e-3) break;
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include "demcp/crystal/grains.hpp"
 #include "demcp/crystal/orientation.hpp"
 #include "demcp/dynamics/step.hpp"
+#include "demcp/loading/elastic_probe.hpp"
 #include "demcp/neighbor/pair_search.hpp"
 #include "demcp/packing/packing.hpp"
 #include "demcp/util/error.hpp"
@@ -232,7 +233,19 @@ Assembly build_assembly(const Config& c) {
     throw InputError("key 'bonds.gap_tolerance': no bonds were formed; increase it or check the packing");
   a.critical_dt = critical_timestep(s);
   const double dt_user = c.get_real("dynamics.timestep");
-  s.dt = dt_user > 0 ? dt_user : c.get_real("dynamics.safety_factor") * a.critical_dt;
+  const double safety = c.get_real("dynamics.safety_factor");
+  if (c.get_bool("dynamics.density_scaling")) {
+    const double target = c.get_real("dynamics.target_timestep");
+    c.require(target > 0, "dynamics.target_timestep", "must be > 0 when dynamics.density_scaling is on");
+    // Heavier elements where needed so each one's own critical step is target/safety (THEORY.md §6).
+    scale_inertia_to_timestep(s, target, safety);
+    a.critical_dt = critical_timestep(s);
+    s.dt = target;
+  } else {
+    c.require(dt_user <= a.critical_dt, "dynamics.timestep",
+              "is above the critical time step " + std::to_string(a.critical_dt) + " s; the run would blow up");
+    s.dt = dt_user > 0 ? dt_user : safety * a.critical_dt;
+  }
   for (std::size_t k = 0; k < e.size(); ++k) e.x_ref[k] = e.x[k];
   return a;
 }

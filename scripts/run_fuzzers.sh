@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Runs each libFuzzer target of tests/fuzz for SECONDS on the seed corpus of tests/fuzz/corpus.
+# BUILD_DIR is a build configured with -DDEMCP_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++; the targets are
+# built here if needed. New inputs go to BUILD_DIR/fuzz/corpus/<target>, crash reproducers to
+# BUILD_DIR/fuzz/artifacts/<target>/. Exit status 1 if any target found a problem.
+set -euo pipefail
+
+if [[ $# -ne 2 ]]; then
+  echo "usage: $0 BUILD_DIR SECONDS" >&2
+  exit 2
+fi
+build=$(realpath "$1")
+seconds=$2
+source_dir=$(realpath "$(dirname "$0")/..")
+seeds=$source_dir/tests/fuzz/corpus
+
+cmake --build "$build" -j1 --target fuzz_checkpoint fuzz_config make_checkpoint_seed
+find_binary() { find "$build" -type f -name "$1" -perm -u+x | head -n 1; }
+
+work=$build/fuzz
+mkdir -p "$work/corpus/checkpoint" "$work/corpus/config" "$work/artifacts/checkpoint" "$work/artifacts/config"
+# The checkpoint seed is written by the current code, so it follows the current format version.
+"$(find_binary make_checkpoint_seed)" "$work/corpus/checkpoint/seed_small.bin"
+
+status=0
+run() {
+  local name=$1 target=$2
+  shift 2
+  echo "== $target: ${seconds} s"
+  # stdin from /dev/null: an input whose base: names /dev/stdin must not wait for a terminal.
+  if ! "$(find_binary "$target")" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -print_final_stats=1 -artifact_prefix="$work/artifacts/$name/" "$@" \
+      "$work/corpus/$name" "$seeds/$name" </dev/null; then
+    echo "== $target found a problem: see $work/artifacts/$name/" >&2
+    status=1
+  fi
+}
+run checkpoint fuzz_checkpoint
+run config fuzz_config -dict="$source_dir/tests/fuzz/config.dict"
+exit $status

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+#include "demcp/simulation/bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "demcp/bonds/network.hpp"
+#include "demcp/dynamics/step.hpp"
+#include "demcp/neighbor/pair_search.hpp"
+#include "demcp/packing/packing.hpp"
+#include "demcp/packing/specimen.hpp"
+#include "demcp/simulation/assembly.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace demcp {
+
+namespace {
+
+constexpr double kRadiusMin = 1.5e-4, kRadiusMax = 2.5e-4;  // (m)
+constexpr double kPorosity = 0.36;
+constexpr double kGripVelocity = 1.0;  // (m/s)
+
+template <class T>
+std::size_t held(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+BenchProblem make_bench_problem(std::size_t elements, std::uint64_t seed) {
+  // Box edge for `elements` spheres at the target porosity, plus r_max on each side that carving
+  // removes, so the specimen (not the packing) holds about the requested count.
+  const double a = kRadiusMin, b = kRadiusMax;
+  const double mean_volume = 4.0 / 3.0 * M_PI * (std::pow(b, 4) - std::pow(a, 4)) / (4.0 * (b - a));
+  const double edge = std::cbrt(static_cast<double>(elements) * mean_volume / (1.0 - kPorosity));
+  RandomPackingParams pp;
+  pp.box = Vec3::Constant(edge + 2.0 * b);
+  pp.radius_min = a;
+  pp.radius_max = b;
+  pp.porosity = kPorosity;
+  pp.seed = seed;
+  const Packing packing = random_packing(pp);
+
+  SpecimenGeometry geometry;
+  geometry.shape = SpecimenShape::box;
+  geometry.size = pp.box - Vec3::Constant(2.0 * b);
+  const Packing specimen = carve(packing, geometry);
+
+  BenchProblem p;
+  System& s = p.system;
+  Elements& e = s.elements;
+  e.resize(specimen.x.size());
+  // Morton order, as the assembly does: bond partners are then close in memory.
+  const std::vector<std::uint32_t> order = morton_order(specimen.x);
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    const double r = specimen.radius[order[k]];
+    const double mass = s.model.density * 4.0 / 3.0 * M_PI * r * r * r;
+    e.x[k] = specimen.x[order[k]];
+    e.radius[k] = r;
+    e.inv_mass[k] = 1.0 / mass;
+    e.inv_inertia[k] = 1.0 / (0.4 * mass * r * r);
+  }
+  s.model.damping.local = 0.7;
+  create_bond_network(s);
+  remove_floaters(s, 3);
+  s.dt = 0.5 * critical_timestep(s);
+  e.x_ref = e.x;
+  p.rig = setup_tensile(s, geometry, kGripVelocity, 2.0 * b);
+  evaluate_forces(s, false);
+  return p;
+}
+
+std::size_t system_bytes(const System& s) {
+  const Elements& e = s.elements;
+  const Bonds& B = s.bonds;
+  return held(e.x) + held(e.x_ref) + held(e.v) + held(e.omega) + held(e.force) + held(e.torque) +
+         held(e.radius) + held(e.inv_mass) + held(e.inv_inertia) + held(e.grain) + held(e.motion) +
+         held(B.i) + held(B.j) + held(B.image) + held(B.gap0) + held(B.kn) + held(B.ks) + held(B.radius) +
+         held(B.tensile_strength) + held(B.shear_strength) + held(B.rest_length) + held(B.branch_prev) +
+         held(B.fn) + held(B.fs) + held(B.mt) + held(B.mb) + held(B.slip) + held(B.times_reformed) +
+         held(B.state) + held(B.force_j) + held(B.torque_i) + held(B.torque_j) + held(B.failing) +
+         held(s.adjacency.offset) + held(s.adjacency.entries) + held(s.events) + held(s.visit_stamp) +
+         held(s.element_stamp) + held(s.walk);
+}
+
+BenchResult run_bench(const BenchOptions& opts) {
+#ifdef _OPENMP
+  if (opts.threads > 0) omp_set_num_threads(opts.threads);
+  const int threads = omp_get_max_threads();
+#else
+  const int threads = 1;
+#endif
+  const auto t0 = std::chrono::steady_clock::now();
+  BenchProblem p = make_bench_problem(opts.elements, opts.seed);
+  const double setup_s = seconds_since(t0);
+
+  System& s = p.system;
+  const auto t1 = std::chrono::steady_clock::now();
+  // The run loop's work per step (simulation/tensile_run.cpp) on a step that records nothing.
+  for (int k = 0; k < opts.steps; ++k) {
+    drive_grips(s, p.rig);
+    step(s, false);
+  }
+  const double wall_s = seconds_since(t1);
+
+  BenchResult r{};
+  r.elements = s.elements.size();
+  r.bonds = s.bonds.size();
+  r.steps = opts.steps;
+  r.threads = threads;
+  r.wall_s = wall_s;
+  r.particle_steps_per_s = static_cast<double>(r.elements) * opts.steps / std::max(wall_s, 1e-12);
+  r.bytes_per_element = static_cast<double>(system_bytes(s)) / static_cast<double>(std::max<std::size_t>(r.elements, 1));
+  r.setup_s = setup_s;
+  return r;
+}
+
+std::string bench_json(const BenchResult& r) {
+  const nlohmann::json j = {{"particle_steps_per_s", r.particle_steps_per_s},
+                            {"elements", r.elements},
+                            {"bonds", r.bonds},
+                            {"steps", r.steps},
+                            {"threads", r.threads},
+                            {"wall_s", r.wall_s},
+                            {"bytes_per_element", r.bytes_per_element},
+                            {"setup_s", r.setup_s}};
+  return j.dump();
+}
+
+std::string bench_text(const BenchResult& r) {
+  std::ostringstream out;
+  out << fmt::format("elements={} bonds={} bonds_per_element={:.3f}\n", r.elements, r.bonds,
+                     static_cast<double>(r.bonds) / static_cast<double>(std::max<std::size_t>(r.elements, 1)));
+  out << fmt::format("steps={} threads={} setup_s={:.3f} wall_s={:.4f}\n", r.steps, r.threads, r.setup_s, r.wall_s);
+  out << fmt::format("bytes_per_element={:.1f}\n", r.bytes_per_element);
+  out << fmt::format("particle_steps_per_s={:.6g}", r.particle_steps_per_s);
+  return out.str();
+}
+
+}  // namespace demcp

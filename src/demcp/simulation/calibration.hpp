@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+// Calibration of the anisotropic pair-bond model (MODEL.md §4): the elastic constants of a periodic
+// assembly (THEORY.md §4), real materials' constants (data/cubic_elastic_constants.csv), fitting the
+// direction laws to them, and the map of the reachable (C12/C11, C44/C11) domain (PAPER_NOTES.md §2-3).
+// Library side of `demcp elastic`, `demcp fit` and `demcp map` (INTERFACE.md).
+#pragma once
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "demcp/config/config.hpp"
+#include "demcp/core/math.hpp"
+#include "demcp/crystal/cubic_fit.hpp"
+#include "demcp/crystal/direction_stiffness.hpp"
+#include "demcp/dynamics/system.hpp"
+#include "demcp/loading/elastic_probe.hpp"
+
+namespace demcp {
+
+// ---- Elastic constants of an assembly ---------------------------------------------------------
+
+struct ElasticReport {
+  Mat6 C_sample;     // relaxed, symmetrised, sample frame (Pa)
+  Mat6 C_unrelaxed;  // the probe's affine (Born) part, sample frame (Pa)
+  CubicFit crystal;  // cubic fit of C_sample rotated into grain 0's crystal frame
+  Isotropic iso;     // isotropic projection of C_sample (polycrystals)
+  double asymmetry;  // ||C - C^T|| / ||C|| before symmetrisation
+  int relax_steps;   // most relaxation steps over the 12 strained states
+  double relax_residual;  // largest final unbalanced-force ratio
+  std::size_t elements, bonds;
+};
+
+// The configuration the probe runs: `config` with specimen.shape = periodic and, unless the user set
+// specimen.size, a cubic cell holding about probe_elements elements of the configured radii and
+// porosity (≈1200: one probe then takes seconds on one core).
+inline constexpr int kProbeElements = 1200;
+Config probe_config(const Config& config, int probe_elements = kProbeElements);
+
+// The probe settings of the elastic.* keys.
+ProbeSettings probe_settings(const Config& config);
+
+// Gives every element the same local critical step (THEORY.md §6: the static answer does not depend
+// on inertia, and equal local steps relax it fastest): mass and inertia set so that dt = safety x the
+// element's own critical step. Elements without bonds keep their inertia.
+void equalise_local_timesteps(System& s, double safety);
+
+// C of a periodic system at rest: equal local steps, then the probe; `reference` is not changed.
+ElasticReport measure_elastic(const System& reference, const ProbeSettings& settings, double safety);
+
+// build_assembly(probe_config(config)) and measure_elastic with the elastic.* settings.
+ElasticReport elastic_report(const Config& config);
+
+// stiffness.json (INTERFACE.md): C_voigt_Pa, C11_Pa, C12_Pa, C44_Pa, zener, asymmetry,
+// cubic_residual, K_Pa, G_Pa, plus relax_steps, elements, bonds.
+std::string stiffness_json(const ElasticReport& report);
+
+// Affine stiffness (THEORY.md eq. 1.1) of the system's intact bonds as they are: their own directions,
+// lengths and stored stiffnesses, sample frame. The relaxed C of a random packing lies below it.
+Mat6 bond_network_affine_stiffness(const System& s);
+
+// ---- Reference materials ----------------------------------------------------------------------
+
+struct CubicTarget {
+  double C11, C12, C44;  // Pa
+};
+
+struct MaterialEntry {
+  std::string id, name;
+  CubicTarget constants;  // Pa
+};
+
+// Folder holding cubic_elastic_constants.csv: $DEMCP_DATA_DIR, else <exe dir>/../../data, else
+// <exe dir>/../share/demcp (the first that holds the file). InputError if none does.
+std::filesystem::path data_directory();
+
+// Every row of data/cubic_elastic_constants.csv, in file order, constants converted from GPa to Pa.
+std::vector<MaterialEntry> material_table();
+
+// The constants of one id of that table; an unknown id is an InputError listing the valid ids.
+CubicTarget material_constants(const std::string& id);
+
+// ---- Fitting the pair model -------------------------------------------------------------------
+
+// The parameters the fit varies (MODEL.md §4): the normal and shear direction laws, the bond modulus
+// and the normal/shear stiffness ratio.
+struct PairModel {
+  SpheroidDistribution normal;
+  SpheroidDistribution shear;
+  double modulus;          // bonds.modulus (Pa)
+  double stiffness_ratio;  // bonds.stiffness_ratio, k̄n / k̄s
+};
+
+// The family the fit and the map use: lobe spheroids with the max envelope (PAPER_NOTES.md §2.3), the
+// normal law on `normal_axes` and the shear law on the other axis set, both with `aspect`. Shear
+// stiffest where the normal stiffness is softest widens the reachable Zener range (PAPER_NOTES.md
+// §2.4: the anisotropy enters through B = K_n0 beta_n - K_s0 beta_s).
+PairModel pair_family(AxisSet normal_axes, double aspect, double modulus, double stiffness_ratio);
+
+// The configuration keys (anisotropy.*, bonds.modulus, bonds.stiffness_ratio) and their values, as
+// --set would take them.
+std::vector<std::pair<std::string, std::string>> pair_model_settings(const PairModel& p);
+Config with_pair_model(const Config& config, const PairModel& p);
+
+// `reference` with the pair model's laws and parameters and every bond's stiffness re-evaluated from
+// its direction, at rest; the time step follows the new critical step.
+System apply_pair_model(const System& reference, const PairModel& p, double safety);
+
+// Bond fabric of a single crystal, in grain 0's crystal frame: what the affine estimate needs.
+struct BondFabric {
+  std::vector<Vec3> n;           // unit bond direction, crystal frame
+  std::vector<double> geometry;  // A_b / (R_i + R_j): k_n = modulus * geometry * normal factor (m)
+  std::vector<double> weight;    // l_b^2 / V (1/m)
+};
+BondFabric crystal_bond_fabric(const System& s);
+
+// Affine C of the fabric under the pair model, crystal frame (Pa).
+Mat6 affine_pair_stiffness(const BondFabric& fabric, const PairModel& p);
+
+struct FitOptions {
+  int probe_iterations = 3;  // measured corrections after the affine first fit (at most 1 + this probes)
+  double tolerance = 0.05;   // a target counts as reached when every relative error is within this
+  double converged = 0.01;   // no further probes once every relative error is within this
+};
+
+struct FitIteration {
+  PairModel parameters;
+  CubicTarget affine;    // affine estimate at these parameters
+  CubicTarget measured;  // the probe's C at these parameters
+};
+
+struct FitResult {
+  CubicTarget target;
+  CubicTarget achieved;           // measured with the probe at `parameters`
+  std::array<double, 3> rel_error;  // (achieved - target) / target for C11, C12, C44
+  bool reachable;                 // every |rel_error| <= tolerance
+  std::string reason;             // why not, when not reachable
+  PairModel parameters;
+  std::vector<FitIteration> iterations;
+  std::size_t elements, bonds;
+};
+
+// Fits the pair model to the target on the periodic random packing of probe_config(base) (its seed):
+// affine first fit over the packing's own bond fabric, then probe iterations correcting for the
+// relaxation (THEORY.md §4). Out of reach, the nearest reachable point (least RMS relative error) is
+// returned with reachable = false and the reason. Deterministic for a given seed.
+FitResult fit_pair_model(const CubicTarget& target, const Config& base, const FitOptions& options = {});
+
+// fit.json (INTERFACE.md): target, achieved (C11_Pa, C12_Pa, C44_Pa), rel_error, reachable, reason,
+// parameters (config keys), model ("pair"), iterations.
+std::string fit_json(const FitResult& result);
+
+// ---- Reachable domain -------------------------------------------------------------------------
+
+struct DomainPoint {
+  AxisSet axes;            // normal-stiffness spheroids: 3 along <100> or 4 along <111>; shear on the other set
+  double aspect;           // a_i / a_j of both laws
+  double stiffness_ratio;  // k̄n / k̄s
+  bool probe;              // measured with the probe (else the affine estimate)
+  double C11, C12, C44, residual;
+};
+
+struct DomainMap {
+  std::vector<DomainPoint> points;
+};
+
+struct DomainSample {
+  AxisSet axes;
+  double aspect, stiffness_ratio;
+};
+
+struct DomainOptions {
+  std::vector<double> aspects{0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0};
+  std::vector<double> stiffness_ratios{0.5, 1.0, 1.5, 2.5, 4.0, 10.0, 100.0};
+  // Points re-measured with the probe.
+  std::vector<DomainSample> probes{{AxisSet::u100, 2.0, 2.5}, {AxisSet::u100, 8.0, 2.5}, {AxisSet::u100, 4.0, 100.0},
+                                   {AxisSet::u111, 2.0, 2.5}, {AxisSet::u111, 8.0, 2.5}, {AxisSet::u111, 4.0, 100.0}};
+};
+
+// Sweeps both axis sets (lobe profile, max envelope) over aspects x stiffness ratios with the affine
+// estimate over the packing of probe_config(base), and re-measures probe_points of them with the probe.
+DomainMap domain_map(const Config& base, const DomainOptions& options = {});
+
+// domain.csv: axes,aspect,stiffness_ratio,method,C11_Pa,C12_Pa,C44_Pa,C12_over_C11,C44_over_C11,
+// zener,cubic_residual (method = affine | probe).
+void write_domain_csv(const DomainMap& map, const std::filesystem::path& path);
+
+}  // namespace demcp

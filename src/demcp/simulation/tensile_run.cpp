@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: MIT
+#include "demcp/simulation/tensile_run.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "demcp/analysis/curve_metrics.hpp"
+#include "demcp/backend/cpu.hpp"
+#include "demcp/dynamics/step.hpp"
+#include "demcp/io/atomic_file.hpp"
+#include "demcp/io/csv_writer.hpp"
+#include "demcp/io/json_summary.hpp"
+#include "demcp/io/progress.hpp"
+#include "demcp/io/vtu_writer.hpp"
+#include "demcp/loading/tensile.hpp"
+#include "demcp/simulation/assembly.hpp"
+#include "demcp/simulation/fields.hpp"
+#include "demcp/simulation/frames.hpp"
+#include "demcp/util/error.hpp"
+
+namespace demcp {
+
+namespace fs = std::filesystem;
+
+fs::path default_output_dir(const std::string& name) {
+  const fs::path base = fs::path("results") / name;
+  if (!fs::exists(base)) return base;
+  for (int k = 2;; ++k) {
+    fs::path candidate = fs::path("results") / (name + "-" + std::to_string(k));
+    if (!fs::exists(candidate)) return candidate;
+  }
+}
+
+namespace {
+
+const std::vector<std::string> csv_columns = {
+    "step", "time_s", "strain", "grip_strain", "stress_Pa", "bonds_intact", "bonds_broken_total",
+    "bonds_reformed_total", "kinetic_energy_J", "unbalanced_force_ratio", "bonds_broken_tension",
+    "bonds_broken_shear", "bonds_failed_permanently", "bonds_created"};
+
+std::size_t intact_bonds(const System& s) {
+  std::size_t n = 0;
+  for (BondState st : s.bonds.state) n += st == BondState::intact;
+  return n;
+}
+
+// Names the first element whose state is not finite, for the exit-3 message.
+void check_finite(const System& s) {
+  const Elements& e = s.elements;
+  for (std::size_t k = 0; k < e.size(); ++k)
+    if (!e.x[k].allFinite() || !e.v[k].allFinite() || !e.omega[k].allFinite())
+      throw NumericalError("numerical failure at step " + std::to_string(s.step) + ": element " +
+                           std::to_string(k) + " has a non-finite position or velocity (time step too large? "
+                           "see dynamics.safety_factor)");
+}
+
+fs::path scripts_dir() {
+  if (const char* env = std::getenv("DEMCP_SCRIPTS_DIR")) return env;
+  return fs::path(DEMCP_SCRIPTS_DIR);
+}
+
+double grip_hold_length(const Config& c, const SpecimenGeometry& g, double r_max) {
+  const double user = c.get_real("loading.grip_hold_length");
+  if (user > 0) return user;
+  return g.shape == SpecimenShape::dogbone ? 0.5 * g.grip_length : 2.5 * r_max;
+}
+
+}  // namespace
+
+RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  const auto t_start = std::chrono::steady_clock::now();
+  std::ostream& log = std::cout;
+
+  Assembly a = build_assembly(config);
+  System& s = a.system;
+  config.require(a.geometry.shape != SpecimenShape::periodic, "specimen.shape",
+                 "a tensile run needs an open specimen (dogbone, cylinder or box); periodic cells are for `demcp elastic`");
+  double r_max = 0;
+  for (double r : s.elements.radius) r_max = std::max(r_max, r);
+  double ramp = config.get_real("loading.ramp_time");
+  if (ramp <= 0) ramp = 3.0 * a.geometry.total_length() / std::sqrt(s.model.bond.modulus / s.model.density);
+  const TensileRig rig = setup_tensile(s, a.geometry, config.get_real("loading.velocity"),
+                                       grip_hold_length(config, a.geometry, r_max), ramp);
+  evaluate_forces(s, true);
+
+  const double max_strain = config.get_real("loading.max_strain");
+  const double drop = config.get_real("loading.fracture_drop");
+  std::int64_t max_steps = opt.max_steps > 0 ? opt.max_steps : config.get_int("loading.max_steps");
+  // Without a step limit, stop at three times the steps the grips need to reach max_strain.
+  const double grip_steps = (max_strain * rig.grip_gap0 / (2.0 * rig.velocity) + 0.5 * ramp) / s.dt;
+  if (max_steps <= 0) max_steps = static_cast<std::int64_t>(std::ceil(3.0 * grip_steps));
+  const auto record_every = config.get_int("output.record_every");
+  const auto vtk_every = config.get_int("output.vtk_every");
+  const auto progress_every = config.get_int("output.progress_every");
+  const bool vtk = config.get_bool("output.vtk");
+
+  fs::create_directories(opt.out_dir);
+  write_file_atomically(opt.out_dir / "config.yaml", to_yaml(config));
+  CsvWriter csv(opt.out_dir / "stress_strain.csv", csv_columns);
+  std::optional<PvdSeries> series;
+  if (vtk) series.emplace(opt.out_dir / "vtk" / "series.pvd");
+
+  const int threads = omp_get_max_threads();
+  if (!opt.quiet) {
+    log << "demcp " << DEMCP_VERSION << ": tensile test, config " << opt.config_source << "\n"
+        << "  " << s.elements.size() << " elements, " << s.bonds.size() << " bonds, " << s.model.grain_g.size()
+        << " grains, " << a.floaters_removed << " floaters removed\n"
+        << "  dt " << s.dt << " s (critical " << a.critical_dt << " s), grip speed " << rig.velocity
+        << " m/s, up to " << max_steps << " steps, " << threads << " threads\n"
+        << "  output " << opt.out_dir.string() << "\n";
+  }
+
+  std::vector<double> strains, stresses;
+  double peak = 0;
+  bool fractured = false;
+  auto write_vtk_frame = [&]() {
+    if (!series) return;
+    const ElementFields f = compute_element_fields(s, s.elements.x_ref, s.elements.x);
+    write_frame(series->frame_path(static_cast<std::int64_t>(s.step)), s, f);
+    series->append(static_cast<std::int64_t>(s.step), s.time);
+  };
+  auto record = [&]() {
+    const TensileReading r = read_tensile(s, rig);
+    const double ke = cpu::kinetic_energy(s);
+    if (!std::isfinite(r.stress) || !std::isfinite(ke)) check_finite(s);
+    const double ratio =
+        s.measures.mean_bond_force > 0 ? s.measures.mean_unbalanced_force / s.measures.mean_bond_force : 0.0;
+    const BondCounters& c = s.counters;
+    const double row[] = {static_cast<double>(s.step), s.time, r.strain, r.grip_strain, r.stress,
+                          static_cast<double>(intact_bonds(s)),
+                          static_cast<double>(c.broken_tension + c.broken_shear), static_cast<double>(c.reformed),
+                          ke, ratio, static_cast<double>(c.broken_tension), static_cast<double>(c.broken_shear),
+                          static_cast<double>(c.failed_permanently), static_cast<double>(c.created)};
+    csv.row(row);
+    strains.push_back(r.strain);
+    stresses.push_back(r.stress);
+    peak = std::max(peak, r.stress);
+    return r;
+  };
+
+  ProgressLine progress(static_cast<double>(s.elements.size()) * static_cast<double>(max_steps),
+                        stdout_is_terminal(), opt.quiet, log);
+  record();
+  write_vtk_frame();
+  TensileReading last{};
+  const auto t_loop = std::chrono::steady_clock::now();
+  while (static_cast<std::int64_t>(s.step) < max_steps) {
+    const bool on_record = (s.step + 1) % static_cast<std::uint64_t>(record_every) == 0;
+    drive_grips(s, rig);  // loading stage, then the time step (dynamics/step.cpp)
+    step(s, on_record);
+    if (on_record) {
+      last = record();
+      if (last.strain >= max_strain || last.grip_strain >= max_strain) break;
+      if (peak > 0 && last.stress < drop * peak && strains.size() > 2) {
+        fractured = true;
+        break;
+      }
+    }
+    if (vtk_every > 0 && s.step % static_cast<std::uint64_t>(vtk_every) == 0) write_vtk_frame();
+    if (s.step % static_cast<std::uint64_t>(progress_every) == 0) {
+      if (!on_record) check_finite(s);
+      const double fraction = std::max(std::max(last.strain, last.grip_strain) / max_strain,
+                                       static_cast<double>(s.step) / static_cast<double>(max_steps));
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.2f MPa", last.stress / 1e6);
+      char strain_buf[32];
+      std::snprintf(strain_buf, sizeof strain_buf, "%.4f", last.strain);
+      progress.update(static_cast<std::int64_t>(s.step), std::min(1.0, fraction),
+                      {{"strain", strain_buf},
+                       {"stress", buf},
+                       {"broken", std::to_string(s.counters.broken_tension + s.counters.broken_shear)}});
+    }
+  }
+  progress.finish();
+  const double loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop).count();
+  if (s.step % static_cast<std::uint64_t>(record_every) != 0) record();
+  if (vtk_every == 0 || s.step % static_cast<std::uint64_t>(vtk_every) != 0) write_vtk_frame();
+
+  const CurveMetrics m = compute_curve_metrics(strains, stresses, drop);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const double steps_per_s = loop_s > 0 ? static_cast<double>(s.step) / loop_s : 0.0;
+  nlohmann::json j;
+  j["n_elements"] = s.elements.size();
+  j["n_bonds"] = s.bonds.size();
+  j["n_grains"] = s.model.grain_g.size();
+  j["steps"] = s.step;
+  j["dt_s"] = s.dt;
+  j["wall_s"] = wall;
+  j["loop_wall_s"] = loop_s;
+  j["threads"] = threads;
+  j["particle_steps_per_s"] = steps_per_s * static_cast<double>(s.elements.size());
+  j["youngs_modulus_Pa"] = json_number_or_null(m.youngs_modulus);
+  j["yield_stress_0p2_Pa"] = m.yield_stress ? nlohmann::json(*m.yield_stress) : nlohmann::json(nullptr);
+  j["ultimate_stress_Pa"] = json_number_or_null(m.ultimate_stress);
+  j["strain_at_ultimate"] = json_number_or_null(m.strain_at_ultimate);
+  j["strain_at_fracture"] = m.strain_at_fracture ? nlohmann::json(*m.strain_at_fracture) : nlohmann::json(nullptr);
+  j["fractured"] = fractured;
+  j["final_strain"] = strains.back();
+  j["bonds_broken_tension"] = s.counters.broken_tension;
+  j["bonds_broken_shear"] = s.counters.broken_shear;
+  j["bonds_reformed"] = s.counters.reformed;
+  j["bonds_failed_permanently"] = s.counters.failed_permanently;
+  j["bonds_created"] = s.counters.created;
+  j["gauge_area_m2"] = rig.area;
+  j["floaters_removed"] = a.floaters_removed;
+  j["critical_dt_s"] = a.critical_dt;
+  write_json_atomically(opt.out_dir / "summary.json", j);
+
+  if (config.get_bool("output.plot")) {
+    std::string cmd = "/usr/bin/python3 '" + (scripts_dir() / "plot_stress_strain.py").string() + "' '" +
+                      opt.out_dir.string() + "' -o '" + (opt.out_dir / "stress_strain.png").string() + "'";
+    const std::string ref = config.get_string("output.reference_curve");
+    if (!ref.empty()) cmd += " --reference '" + ref + "'";
+    cmd += " >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0 && !opt.quiet)
+      log << "  note: stress_strain.png not written (needs /usr/bin/python3 with matplotlib)\n";
+  }
+  if (!opt.quiet) {
+    log << "  done: " << s.step << " steps in " << wall << " s, "
+        << format_rate(steps_per_s * static_cast<double>(s.elements.size())) << " el-steps/s; "
+        << (fractured ? "fractured" : "reached the strain limit") << "\n"
+        << "  E = " << m.youngs_modulus / 1e9 << " GPa, ultimate " << m.ultimate_stress / 1e6 << " MPa at strain "
+        << m.strain_at_ultimate << "\n";
+  }
+  return {s.step, wall, fractured};
+}
+
+}  // namespace demcp

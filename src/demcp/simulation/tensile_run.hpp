@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// `demcp run`: the tensile test protocol with its outputs (INTERFACE.md "Files a run writes").
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "demcp/config/config.hpp"
+
+namespace demcp {
+
+struct RunOptions {
+  std::filesystem::path out_dir;
+  bool quiet = false;
+  std::int64_t max_steps = 0;  // from the command line; 0 = the config's loading.max_steps
+  int threads = 0;             // 0 = all cores
+  std::string config_source;   // the config file, or "built-in default"
+};
+
+struct RunOutcome {
+  std::uint64_t steps = 0;
+  double wall_s = 0;
+  bool fractured = false;
+};
+
+// Runs the test, writing config.yaml, stress_strain.csv, vtk/series.pvd, summary.json and
+// stress_strain.png into out_dir (which must exist and be empty). NaN or blow-up throws
+// NumericalError after the outputs already written are closed in a valid state.
+RunOutcome run_tensile_test(const Config& config, const RunOptions& options);
+
+// Where a run goes when --out is not given: results/<name>/, or results/<name>-2/, -3/... when taken.
+std::filesystem::path default_output_dir(const std::string& name);
+
+}  // namespace demcp

@@ -1,0 +1,3 @@
+# In the fuzzer's folder the input itself is input.yaml: exercises the base: cycle check.
+base: input.yaml
+seed: 5

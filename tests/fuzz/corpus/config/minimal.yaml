@@ -1,0 +1,2 @@
+name: minimal
+seed: 3
