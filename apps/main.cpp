@@ -6,7 +6,9 @@
 #include <optional>
 
 #include "demcp/config/config.hpp"
+#include "demcp/io/atomic_file.hpp"
 #include "demcp/simulation/bench.hpp"
+#include "demcp/simulation/calibration.hpp"
 #include "demcp/simulation/tensile_run.hpp"
 #include "demcp/util/error.hpp"
 
@@ -50,6 +52,29 @@ int run_command(const CommonArgs& a, bool quiet, int threads, std::int64_t max_s
   return 0;
 }
 
+struct TargetArgs {
+  std::string material;
+  double C11 = 0, C12 = 0, C44 = 0;  // GPa
+  std::optional<CubicTarget> target() const {
+    if (!material.empty()) return material_constants(material);
+    if (C11 > 0) return CubicTarget{C11 * 1e9, C12 * 1e9, C44 * 1e9};
+    return std::nullopt;
+  }
+};
+
+void add_target_options(CLI::App* cmd, TargetArgs& t) {
+  cmd->add_option("--material", t.material, "Target material id of data/cubic_elastic_constants.csv");
+  cmd->add_option("--C11", t.C11, "Target C11 (GPa)");
+  cmd->add_option("--C12", t.C12, "Target C12 (GPa)");
+  cmd->add_option("--C44", t.C44, "Target C44 (GPa)");
+}
+
+fs::path command_output_dir(const CommonArgs& a, const std::string& fallback) {
+  const fs::path out = a.out.empty() ? fs::path("results") / fallback : fs::path(a.out);
+  fs::create_directories(out);
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,6 +104,28 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", bench_opts.threads, "Threads (default: all cores)")->check(CLI::NonNegativeNumber);
   bench->add_flag("--json", bench_json_out, "Print the figures as JSON");
 
+  CommonArgs elastic_args;
+  TargetArgs elastic_target;
+  auto* elastic = app.add_subcommand("elastic", "Measure the 6x6 stiffness of the config's material on a periodic cell");
+  elastic->add_option("config", elastic_args.config, "YAML configuration file")->check(CLI::ExistingFile);
+  elastic->add_option("--out", elastic_args.out, "Output folder (default results/elastic/)");
+  elastic->add_option("--set", elastic_args.sets, "Override a key");
+  add_target_options(elastic, elastic_target);
+
+  CommonArgs fit_args;
+  TargetArgs fit_target;
+  std::string fit_model = "pair";
+  auto* fit = app.add_subcommand("fit", "Calibrate the bond stiffness distributions to cubic elastic constants");
+  fit->add_option("--out", fit_args.out, "Output folder (default results/fit/)");
+  fit->add_option("--set", fit_args.sets, "Override a key of the base configuration");
+  fit->add_option("--model", fit_model, "pair (manybody is not available yet)")->check(CLI::IsMember({"pair", "manybody"}));
+  add_target_options(fit, fit_target);
+
+  CommonArgs map_args;
+  auto* map = app.add_subcommand("map", "The (C12/C11, C44/C11) domain each stiffness distribution reaches");
+  map->add_option("--out", map_args.out, "Output folder (default results/map/)");
+  map->add_option("--set", map_args.sets, "Override a key of the base configuration");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -89,6 +136,40 @@ int main(int argc, char** argv) {
     if (*run)
       return run_command(run_args, quiet, threads, max_steps,
                          seed_value >= 0 ? std::optional<std::int64_t>(seed_value) : std::nullopt);
+    if (*elastic) {
+      const Config c = load(elastic_args);
+      const fs::path out = command_output_dir(elastic_args, "elastic");
+      const ElasticReport r = elastic_report(c);
+      write_file_atomically(out / "stiffness.json", stiffness_json(r));
+      std::cout << "C11 " << r.crystal.C11 / 1e9 << " GPa, C12 " << r.crystal.C12 / 1e9 << " GPa, C44 "
+                << r.crystal.C44 / 1e9 << " GPa (crystal frame), Zener " << r.crystal.zener << ", K "
+                << r.iso.K / 1e9 << " GPa, G " << r.iso.G / 1e9 << " GPa; " << (out / "stiffness.json").string() << "\n";
+      if (const auto t = elastic_target.target())
+        std::cout << "target C11 " << t->C11 / 1e9 << ", C12 " << t->C12 / 1e9 << ", C44 " << t->C44 / 1e9 << " GPa\n";
+      return 0;
+    }
+    if (*fit) {
+      const auto t = fit_target.target();
+      if (!t) throw InputError("fit: give --material ID or --C11, --C12 and --C44 (GPa)");
+      if (fit_model == "manybody")
+        throw InputError("fit --model manybody: the many-body term is not wired into the engine yet; use --model pair");
+      const fs::path out = command_output_dir(fit_args, "fit");
+      const FitResult r = fit_pair_model(*t, load(fit_args));
+      write_file_atomically(out / "fit.json", fit_json(r));
+      std::cout << "achieved C11 " << r.achieved.C11 / 1e9 << ", C12 " << r.achieved.C12 / 1e9 << ", C44 "
+                << r.achieved.C44 / 1e9 << " GPa; " << (r.reachable ? "reachable" : "NOT reachable: " + r.reason)
+                << "; " << (out / "fit.json").string() << "\n";
+      return 0;
+    }
+    if (*map) {
+      const fs::path out = command_output_dir(map_args, "map");
+      const DomainMap m = domain_map(load(map_args));
+      write_domain_csv(m, out / "domain.csv");
+      const std::string cmd = "/usr/bin/python3 '" + std::string(DEMCP_SCRIPTS_DIR) + "/plot_domain.py' '" + out.string() + "'";
+      if (std::system(cmd.c_str()) != 0) std::cerr << "demcp: note: domain.png not written (needs /usr/bin/python3 with matplotlib)\n";
+      std::cout << m.points.size() << " points; " << (out / "domain.csv").string() << "\n";
+      return 0;
+    }
     if (*bench) {
       const BenchResult r = run_bench(bench_opts);
       std::cout << (bench_json_out ? bench_json(r) : bench_text(r)) << "\n";

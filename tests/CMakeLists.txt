@@ -5,8 +5,9 @@ function(demcp_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   demcp_target_options(${name})
+  target_compile_definitions(${name} PRIVATE DEMCP_TEST_BINARY="$<TARGET_FILE:demcp>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
-    ENVIRONMENT "DEMCP_SOURCE_DIR=${PROJECT_SOURCE_DIR};DEMCP_BINARY=$<TARGET_FILE:demcp>")
+    ENVIRONMENT "DEMCP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 # Each area keeps its own list of tests in tests/<kind>/<area>.cmake.
 file(GLOB _test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cmake)

@@ -21,8 +21,7 @@ struct Result {
 };
 
 Result run(const std::string& args) {
-  const char* exe = std::getenv("DEMCP_BINARY");
-  if (!exe) return {-1, "DEMCP_BINARY not set"};
+  const char* exe = std::getenv("DEMCP_BINARY") ? std::getenv("DEMCP_BINARY") : DEMCP_TEST_BINARY;
   const std::string cmd = std::string(exe) + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
@@ -106,8 +105,8 @@ TEST(Cli, SameSeedSameBitsOnOneAndTwoThreads) {
   // A cylinder of about 6 000 elements (above the size where the loops go parallel), 300 steps.
   const fs::path d = scratch("threads");
   const std::string common =
-      " --quiet --max-steps 300 --set specimen.shape=cylinder --set specimen.gauge_diameter=4e-3"
-      " --set specimen.gauge_length=8e-3 --set output.record_every=20 --set output.vtk=false --set output.plot=false";
+      " --quiet --max-steps 300 --set specimen.shape=cylinder --set specimen.gauge_diameter=6e-3"
+      " --set specimen.gauge_length=12e-3 --set output.record_every=20 --set output.vtk=false --set output.plot=false";
   const Result one = run("run" + common + " --threads 1 --out " + (d / "t1").string());
   const Result two = run("run" + common + " --threads 2 --out " + (d / "t2").string());
   ASSERT_EQ(one.code, 0) << one.output;
@@ -115,4 +114,10 @@ TEST(Cli, SameSeedSameBitsOnOneAndTwoThreads) {
   const std::string a = read(d / "t1" / "stress_strain.csv"), b = read(d / "t2" / "stress_strain.csv");
   EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 10);
   EXPECT_EQ(a, b);
+  // Large enough that the loops really run on two threads (they go parallel above 4 096 items).
+  const std::string summary = read(d / "t2" / "summary.json");
+  const auto at = summary.find("\"n_elements\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GT(std::stol(summary.substr(at + 14)), 4096);
+  EXPECT_NE(summary.find("\"threads\": 2"), std::string::npos);
 }

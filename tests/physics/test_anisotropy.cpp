@@ -8,6 +8,7 @@
 // statistically isotropic, so its C carries a fabric error that falls slowly with N.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "demcp/crystal/orientation.hpp"
 #include "demcp/simulation/assembly.hpp"
@@ -122,6 +124,17 @@ TEST(Anisotropy, SingleCrystalRotationInvariance) {
   EXPECT_NEAR(rg.crystal.C44, r0.crystal.C44, 0.10 * r0.crystal.C44);
   EXPECT_LT(rg.crystal.residual, 0.05);            // 0.02-0.04 measured for the unrotated crystals
   EXPECT_GT(fit_cubic(rg.C_sample).residual, 0.1);  // the same C read in the sample frame is not cubic
+  // stiffness.json carries the same numbers (INTERFACE.md keys; doubles round-trip exactly).
+  const nlohmann::json j = nlohmann::json::parse(stiffness_json(rg));
+  EXPECT_EQ(j["C_voigt_Pa"][4][2].get<double>(), rg.C_sample(4, 2));
+  EXPECT_EQ(j["C11_Pa"].get<double>(), rg.crystal.C11);
+  EXPECT_EQ(j["C12_Pa"].get<double>(), rg.crystal.C12);
+  EXPECT_EQ(j["C44_Pa"].get<double>(), rg.crystal.C44);
+  EXPECT_EQ(j["zener"].get<double>(), rg.crystal.zener);
+  EXPECT_EQ(j["cubic_residual"].get<double>(), rg.crystal.residual);
+  EXPECT_EQ(j["asymmetry"].get<double>(), rg.asymmetry);
+  EXPECT_EQ(j["K_Pa"].get<double>(), rg.iso.K);
+  EXPECT_EQ(j["G_Pa"].get<double>(), rg.iso.G);
 }
 
 // Polycrystal of 100 random grains vs the single crystal of the same model on the same packing

@@ -30,8 +30,9 @@ std::vector<std::string> with(std::vector<std::string> extra) {
 }  // namespace
 
 TEST(DogboneModulus, MatchesPeriodicProbeWithinTenPercent) {
-  // The periodic probe on a cube of the same packing.
-  Assembly cell = build_assembly(default_config(with({"specimen.shape=periodic", "specimen.size=[2.4e-3,2.4e-3,2.4e-3]"})));
+  // The periodic probe on a cube of the same packing. Cells of 850 elements come out 8 % stiffer
+  // (periodic images constrain the non-affine relaxation); 2 850 and 6 800 elements agree within 1 %.
+  Assembly cell = build_assembly(default_config(with({"specimen.shape=periodic", "specimen.size=[3.6e-3,3.6e-3,3.6e-3]"})));
   scale_inertia_to_timestep(cell.system, cell.system.dt, 0.5);
   ProbeSettings ps;
   ps.relax_tolerance = 1e-6;

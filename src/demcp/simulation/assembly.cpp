@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "demcp/bonds/network.hpp"
 #include "demcp/crystal/grains.hpp"
@@ -119,6 +120,14 @@ SpecimenGeometry geometry_from_config(const Config& c) {
   return g;
 }
 
+std::string resolve_path(const Config& c, const std::string& key) {
+  const std::string value = c.get_string(key);
+  if (value.empty() || std::filesystem::path(value).is_absolute()) return value;
+  const Origin& o = c.origin(key);
+  if (o.line == 0) return value;  // --set or default: relative to the working directory
+  return (std::filesystem::path(o.source).parent_path() / value).lexically_normal().string();
+}
+
 int remove_floaters(System& s, int min_bonds) {
   int removed_total = 0;
   for (;;) {
@@ -168,7 +177,7 @@ Assembly build_assembly(const Config& c) {
   } else if (type == "file") {
     c.require(!c.get_string("packing.file").empty(), "packing.file", "must name a file when packing.type is file");
     c.require(!periodic, "specimen.shape", "a packing read from a file is not periodic; use box, cylinder or dogbone");
-    packing = read_packing_file(c.get_string("packing.file"));
+    packing = read_packing_file(resolve_path(c, "packing.file"));
   } else {
     const auto& cells = c.get_real_list("packing.lattice_cells");
     const LatticeType lt = lattice_type(type);
@@ -197,7 +206,7 @@ Assembly build_assembly(const Config& c) {
   }
 
   // Grains: Voronoi cells of random seeds, or of a Neper tessellation's seeds (MODEL.md §2.3).
-  const std::string tess = c.get_string("grains.tess_file");
+  const std::string tess = resolve_path(c, "grains.tess_file");
   std::vector<Vec3> seeds;
   std::vector<double> weights;
   std::vector<Quat> orientations;

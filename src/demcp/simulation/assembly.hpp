@@ -21,6 +21,9 @@ SpecimenGeometry geometry_from_config(const Config& config);
 // Builds the whole assembly; throws InputError for inconsistent keys.
 Assembly build_assembly(const Config& config);
 
+// A path-valued key, resolved relative to the config file that set it (cwd for --set and defaults).
+std::string resolve_path(const Config& config, const std::string& key);
+
 // Removes elements with fewer than `min_bonds` bonds, repeatedly, and rebuilds the bond network.
 int remove_floaters(System& s, int min_bonds);
 

@@ -358,8 +358,9 @@ ScaledMatch scaled_match(const CubicTarget& model, const CubicTarget& target) {
   return out;
 }
 
-// Search box of the fit, in x = (ln aspect, ln stiffness_ratio).
-constexpr double kAspectMin = 0.25, kAspectMax = 8.0, kRatioMin = 0.5, kRatioMax = 1000.0;
+// Search box of the fit, in x = (ln aspect, ln stiffness_ratio). k_n/k_s = 100 is close to the
+// central-force limit (relaxed C44 within 12 % of it on a random packing) and relaxes 3x faster.
+constexpr double kAspectMin = 0.25, kAspectMax = 8.0, kRatioMin = 0.5, kRatioMax = 100.0;
 
 // Relaxation correction (measured - affine) / modulus of each constant as a linear function of x,
 // fitted to the probes so far with a small ridge on the slope: one probe gives a constant, two a

@@ -140,9 +140,11 @@ struct FitResult {
   std::size_t elements, bonds;
 };
 
-// Fits the pair model to the target on the periodic random packing of probe_config(base) (its seed):
-// affine first fit over the packing's own bond fabric, then probe iterations correcting for the
-// relaxation (THEORY.md §4). Out of reach, the nearest reachable point (least RMS relative error) is
+// Fits pair_family to the target on the single-crystal periodic packing of probe_config(base) (its
+// seed, grains.count forced to 1), the axis set chosen by the target's Zener ratio: an affine first
+// fit over the packing's own bond fabric, then probes, each correcting the affine model by the
+// measured relaxation (a secant update over the probes so far) and the modulus rescaled exactly
+// (C is proportional to it). Out of reach, the best measured point (least RMS relative error) is
 // returned with reachable = false and the reason. Deterministic for a given seed.
 FitResult fit_pair_model(const CubicTarget& target, const Config& base, const FitOptions& options = {});
 
@@ -177,12 +179,13 @@ struct DomainOptions {
                                    {AxisSet::u111, 2.0, 2.5}, {AxisSet::u111, 8.0, 2.5}, {AxisSet::u111, 4.0, 100.0}};
 };
 
-// Sweeps both axis sets (lobe profile, max envelope) over aspects x stiffness ratios with the affine
-// estimate over the packing of probe_config(base), and re-measures probe_points of them with the probe.
+// Sweeps pair_family over both axis sets x aspects x stiffness ratios with the affine estimate over the
+// bond fabric of the single-crystal packing of probe_config(base), then measures the `probes` samples
+// with the probe (their C read in the crystal frame).
 DomainMap domain_map(const Config& base, const DomainOptions& options = {});
 
-// domain.csv: axes,aspect,stiffness_ratio,method,C11_Pa,C12_Pa,C44_Pa,C12_over_C11,C44_over_C11,
-// zener,cubic_residual (method = affine | probe).
+// domain.csv: normal_axes,shear_axes,aspect,stiffness_ratio,method,C11_Pa,C12_Pa,C44_Pa,C12_over_C11,
+// C44_over_C11,zener,cubic_residual (method = affine | probe; C at the configured bonds.modulus).
 void write_domain_csv(const DomainMap& map, const std::filesystem::path& path);
 
 }  // namespace demcp

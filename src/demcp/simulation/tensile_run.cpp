@@ -215,7 +215,7 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   if (config.get_bool("output.plot")) {
     std::string cmd = "/usr/bin/python3 '" + (scripts_dir() / "plot_stress_strain.py").string() + "' '" +
                       opt.out_dir.string() + "' -o '" + (opt.out_dir / "stress_strain.png").string() + "'";
-    const std::string ref = config.get_string("output.reference_curve");
+    const std::string ref = resolve_path(config, "output.reference_curve");
     if (!ref.empty()) cmd += " --reference '" + ref + "'";
     cmd += " >/dev/null 2>&1";
     if (std::system(cmd.c_str()) != 0 && !opt.quiet)
