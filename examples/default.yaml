@@ -17,6 +17,7 @@ bonds:
   modulus: 200.0e9
   tensile_strength: 1.5e9
   shear_strength: 1.5e9
+  reform_limit: 0.1
 loading:
   velocity: 5.0
   max_strain: 0.1

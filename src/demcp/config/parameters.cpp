@@ -95,7 +95,7 @@ const std::vector<ParamSpec>& parameter_table() {
       {.key = "bonds.reform", .type = boolean, .default_value = "true",
        .doc = "Re-create a failed bond at once, stress-free, while the pair is within "
               "reform_limit of its bonded geometry (the paper's plasticity, MODEL.md §5)."},
-      {.key = "bonds.reform_limit", .type = real, .default_value = "0.3", .min = 0,
+      {.key = "bonds.reform_limit", .type = real, .default_value = "0.1", .min = 0,
        .doc = "δ_max as a fraction of the pair's mean radius: a failed bond further from its "
               "bonded geometry stays broken for good."},
       {.key = "bonds.rewiring", .type = boolean, .default_value = "false",

@@ -88,6 +88,11 @@ Model model_from_config(const Config& c) {
   m.damping.local = c.get_real("dynamics.damping");
   m.damping.viscous = c.get_real("dynamics.viscous_damping");
   m.contact.enabled = c.get_bool("contact.enabled");
+  // Declared in the schema but not yet computed by the engine: refuse rather than silently ignore.
+  c.require(!m.contact.enabled, "contact.enabled", "compression-only contact is not implemented yet; set it to false");
+  c.require(!b.rewiring, "bonds.rewiring", "rewiring is not implemented yet; set it to false");
+  c.require(c.get_string("manybody.type") == "none", "manybody.type",
+            "the many-body term is not yet wired into the time step (its kernel is in manybody/); use none");
   m.contact.modulus = c.get_real("contact.modulus");
   m.normal_law = direction_law_from_config(c, "anisotropy.normal");
   m.shear_law = direction_law_from_config(c, "anisotropy.shear");
