@@ -38,7 +38,21 @@ fs::path output_dir(const CommonArgs& a, const Config& c) {
   return out;
 }
 
-int run_command(const CommonArgs& a, bool quiet, int threads, std::int64_t max_steps, std::optional<std::int64_t> seed) {
+int run_command(const CommonArgs& a, bool quiet, int threads, std::int64_t max_steps, std::optional<std::int64_t> seed,
+                const std::string& resume, std::int64_t checkpoint_every) {
+  if (!resume.empty()) {
+    if (!a.config.empty() || !a.sets.empty() || seed || !a.out.empty())
+      throw InputError("--resume " + resume + ": takes no CONFIG, --set, --seed or --out; the run continues with " + resume +
+                       "/config.yaml in " + resume);
+    RunOptions o;
+    o.quiet = quiet;
+    o.threads = threads;
+    o.max_steps = max_steps;
+    o.checkpoint_every = checkpoint_every;
+    o.config_source = resume + "/config.yaml";
+    resume_tensile_test(resume, o);
+    return 0;
+  }
   std::vector<std::string> extra;
   if (seed) extra.push_back("seed=" + std::to_string(*seed));
   const Config c = load(a, extra);
@@ -48,6 +62,7 @@ int run_command(const CommonArgs& a, bool quiet, int threads, std::int64_t max_s
   o.threads = threads;
   o.max_steps = max_steps;
   o.config_source = a.config.empty() ? "built-in default (examples/default.yaml)" : a.config;
+  o.checkpoint_every = checkpoint_every;
   run_tensile_test(c, o);
   return 0;
 }
@@ -95,6 +110,11 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", quiet, "No progress output");
   run->add_option("--seed", seed_value, "Random seed (same as --set seed=S)")->check(CLI::NonNegativeNumber);
   run->add_option("--max-steps", max_steps, "Stop after N time steps")->check(CLI::NonNegativeNumber);
+  std::string resume_dir;
+  std::int64_t checkpoint_every = -1;
+  run->add_option("--resume", resume_dir, "Continue the run in DIR from its latest checkpoint");
+  run->add_option("--checkpoint-every", checkpoint_every, "Write a checkpoint every N steps (and at the end)")
+      ->check(CLI::NonNegativeNumber);
 
   BenchOptions bench_opts;
   bool bench_json_out = false;
@@ -135,7 +155,8 @@ int main(int argc, char** argv) {
   try {
     if (*run)
       return run_command(run_args, quiet, threads, max_steps,
-                         seed_value >= 0 ? std::optional<std::int64_t>(seed_value) : std::nullopt);
+                         seed_value >= 0 ? std::optional<std::int64_t>(seed_value) : std::nullopt, resume_dir,
+                         checkpoint_every);
     if (*elastic) {
       const Config c = load(elastic_args);
       const fs::path out = command_output_dir(elastic_args, "elastic");

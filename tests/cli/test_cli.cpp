@@ -10,6 +10,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "demcp/config/config.hpp"
 
 namespace fs = std::filesystem;
@@ -120,4 +124,79 @@ TEST(Cli, SameSeedSameBitsOnOneAndTwoThreads) {
   ASSERT_NE(at, std::string::npos);
   EXPECT_GT(std::stol(summary.substr(at + 14)), 4096);
   EXPECT_NE(summary.find("\"threads\": 2"), std::string::npos);
+}
+
+namespace {
+const std::string small_run =
+    " --quiet --set specimen.shape=cylinder --set specimen.gauge_diameter=3e-3 --set specimen.gauge_length=6e-3"
+    " --set output.record_every=20 --set output.vtk_every=100 --set output.plot=false";
+
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+TEST(Cli, ResumeContinuesBitIdentically) {
+  // Run 2N steps, versus run N, checkpoint, resume for N more.
+  const fs::path d = scratch("resume");
+  const Result whole = run("run" + small_run + " --max-steps 400 --checkpoint-every 200 --out " + (d / "whole").string());
+  ASSERT_EQ(whole.code, 0) << whole.output;
+  const Result first = run("run" + small_run + " --max-steps 200 --out " + (d / "parts").string());
+  ASSERT_EQ(first.code, 0) << first.output;
+  const Result rest = run("run --quiet --resume " + (d / "parts").string() + " --max-steps 400");
+  ASSERT_EQ(rest.code, 0) << rest.output;
+  EXPECT_EQ(read(d / "whole" / "stress_strain.csv"), read(d / "parts" / "stress_strain.csv"));
+  const std::string ckpt = "checkpoint/checkpoint_000000000400.bin";
+  ASSERT_TRUE(fs::exists(d / "whole" / ckpt));
+  EXPECT_EQ(file_bytes(d / "whole" / ckpt), file_bytes(d / "parts" / ckpt));  // the whole final state
+  // The VTU series lists each frame once, in order.
+  const std::string pvd = read(d / "parts" / "vtk" / "series.pvd");
+  EXPECT_EQ(pvd, read(d / "whole" / "vtk" / "series.pvd"));
+}
+
+TEST(Cli, KilledRunResumesToTheSameResult) {
+  const fs::path d = scratch("kill");
+  const Result reference = run("run" + small_run + " --max-steps 3000 --out " + (d / "reference").string());
+  ASSERT_EQ(reference.code, 0) << reference.output;
+  const std::string exe = std::getenv("DEMCP_BINARY") ? std::getenv("DEMCP_BINARY") : DEMCP_TEST_BINARY;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string cmd = exe + " run" + small_run + " --max-steps 3000 --checkpoint-every 100 --out " +
+                            (d / "killed").string() + " >/dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill it with SIGKILL once it has written two checkpoints, mid-run.
+  const fs::path ckpt_dir = d / "killed" / "checkpoint";
+  for (int wait = 0; wait < 6000; ++wait) {
+    if (fs::exists(ckpt_dir / "checkpoint_000000000200.bin")) break;
+    usleep(10000);
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  // What was written parses: every CSV row is complete.
+  const std::string partial = read(d / "killed" / "stress_strain.csv");
+  std::stringstream lines(partial);
+  std::string line;
+  std::getline(lines, line);
+  const auto columns = std::count(line.begin(), line.end(), ',');
+  while (std::getline(lines, line)) EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
+  const Result resumed = run("run --quiet --resume " + (d / "killed").string() + " --max-steps 3000");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(read(d / "killed" / "stress_strain.csv"), read(d / "reference" / "stress_strain.csv"));
+}
+
+TEST(Cli, CorruptCheckpointIsRefusedWithExitTwo) {
+  const fs::path d = scratch("corrupt");
+  const Result first = run("run" + small_run + " --max-steps 40 --out " + (d / "run").string());
+  ASSERT_EQ(first.code, 0) << first.output;
+  const fs::path ckpt = d / "run" / "checkpoint" / "checkpoint_000000000040.bin";
+  ASSERT_TRUE(fs::exists(ckpt));
+  fs::resize_file(ckpt, fs::file_size(ckpt) / 2);
+  const Result r = run("run --resume " + (d / "run").string() + " --max-steps 80");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("checkpoint"), std::string::npos) << r.output;
 }

@@ -212,21 +212,22 @@ TEST(Anisotropy, FitReachesMaterialsInsideTheDomain) {
   }
 }
 
-// Out of reach: Cu has C12 > C44 (positive Cauchy pressure, THEORY.md §1.4, §1.7); Na has C12 < C44
-// but Z = 8.1. Both are reported unreachable, with the nearest point and the reason.
+// Out of reach: Au has C12/C44 = 3.7 (positive Cauchy pressure far beyond what relaxation gives, THEORY.md
+// §1.4, §1.7); Na has C12 < C44 but Z = 8.1. Both are reported unreachable, with the nearest point and
+// the reason.
 TEST(Anisotropy, FitMarksMaterialsOutsideTheDomain) {
   point_at_source_data();
   const Config base = periodic_config(kSmallCell, {});
   FitOptions options;
   options.probe_iterations = 1;
-  const FitResult cu = fit_pair_model(material_constants("cu"), base, options);
-  EXPECT_FALSE(cu.reachable);
-  EXPECT_NE(cu.reason.find("Cauchy"), std::string::npos) << cu.reason;
+  const FitResult au = fit_pair_model(material_constants("au"), base, options);
+  EXPECT_FALSE(au.reachable);
+  EXPECT_NE(au.reason.find("Cauchy"), std::string::npos) << au.reason;
   const FitResult na = fit_pair_model(material_constants("na"), base, options);
   EXPECT_FALSE(na.reachable);
   EXPECT_NE(na.reason.find("Zener"), std::string::npos) << na.reason;
   EXPECT_EQ(na.reason.find("Cauchy"), std::string::npos) << na.reason;
-  for (const FitResult* r : {&cu, &na}) {
+  for (const FitResult* r : {&au, &na}) {
     EXPECT_GT(r->achieved.C11, 0.0);
     EXPECT_GT(r->achieved.C44, 0.0);
     const std::string json = fit_json(*r);

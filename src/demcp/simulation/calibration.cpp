@@ -472,16 +472,23 @@ std::string unreachable_reason(const CubicTarget& t, const CubicTarget& a, const
                                double tolerance) {
   std::vector<std::string> why;
   const double zener_t = 2 * t.C44 / (t.C11 - t.C12), zener_a = 2 * a.C44 / (a.C11 - a.C12);
-  if (t.C12 > t.C44)
+  const double cauchy_t = t.C12 / t.C44, cauchy_a = a.C12 / a.C44;
+  const bool cauchy_short = cauchy_t > 1.0 && cauchy_t > cauchy_a * (1.0 + tolerance);
+  const bool zener_off = std::abs(zener_a / zener_t - 1.0) > tolerance;
+  if (cauchy_short)
     why.push_back(fmt::format(
         "positive Cauchy pressure C12 - C44 = {:+.1f} GPa (C12/C44 = {:.2f}): pairwise bonds give C12 <= C44 in "
-        "the affine limit (THEORY.md §1.4) and the relaxation of this random packing reaches C12/C44 = {:.2f} at "
-        "the nearest point; a many-body term is needed (--model manybody)",
-        (t.C12 - t.C44) * 1e-9, t.C12 / t.C44, a.C12 / a.C44));
-  if (std::abs(zener_a / zener_t - 1.0) > tolerance)
+        "the affine limit (THEORY.md §1.4) and the relaxation of this random packing reaches only C12/C44 = {:.2f} "
+        "at the nearest point; a many-body term is needed (--model manybody)",
+        (t.C12 - t.C44) * 1e-9, cauchy_t, cauchy_a));
+  if (zener_off)
     why.push_back(fmt::format("Zener ratio {:.2f} is outside what this pair model reaches on this packing (nearest "
                               "point: {:.2f})",
                               zener_t, zener_a));
+  if (!cauchy_short && !zener_off)
+    why.push_back(fmt::format("the combination C12/C44 = {:.2f} with Zener ratio {:.2f} is outside what this pair "
+                              "model reaches on this packing (nearest point: {:.2f}, {:.2f})",
+                              cauchy_t, zener_t, cauchy_a, zener_a));
   why.push_back(fmt::format("nearest reachable point misses by {} (tolerance {:.0f} %)", percent_list(error),
                             100 * tolerance));
   std::string out;

@@ -6,13 +6,17 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "demcp/analysis/curve_metrics.hpp"
 #include "demcp/backend/cpu.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/io/atomic_file.hpp"
+#include "demcp/io/checkpoint.hpp"
+#include "demcp/bonds/network.hpp"
 #include "demcp/io/csv_writer.hpp"
 #include "demcp/io/json_summary.hpp"
 #include "demcp/io/progress.hpp"
@@ -72,11 +76,80 @@ double grip_hold_length(const Config& c, const SpecimenGeometry& g, double r_max
 
 }  // namespace
 
+namespace {
+
+// Everything a run needs besides the System, so a checkpoint can restore it.
+struct RunState {
+  TensileRig rig;
+  std::int64_t max_steps = 0;
+  int floaters_removed = 0;
+  double critical_dt = 0;
+};
+
+// The rig and run figures travel in the checkpoint's loading arrays, in this fixed order.
+void pack_run_state(const RunState& r, const System& s, CheckpointData& d) {
+  d.loading_state = {r.rig.velocity, r.rig.ramp_time, r.rig.area, r.rig.grip_gap0, r.rig.gauge0,
+                     static_cast<double>(r.max_steps), static_cast<double>(r.floaters_removed), r.critical_dt};
+  for (const Mat3& g : s.model.grain_g)
+    for (int k = 0; k < 9; ++k) d.loading_state.push_back(g(k / 3, k % 3));
+  d.loading_ids.clear();
+  for (const auto* list : {&r.rig.grip_bottom, &r.rig.grip_top, &r.rig.marker_low, &r.rig.marker_high}) {
+    d.loading_ids.push_back(static_cast<std::uint32_t>(list->size()));
+    d.loading_ids.insert(d.loading_ids.end(), list->begin(), list->end());
+  }
+}
+
+void unpack_run_state(const CheckpointData& d, const std::string& path, RunState& r, System& s) {
+  const auto& v = d.loading_state;
+  if (v.size() < 8 || (v.size() - 8) % 9 != 0) throw InputError("checkpoint '" + path + "': loading state is malformed");
+  r.rig.velocity = v[0];
+  r.rig.ramp_time = v[1];
+  r.rig.area = v[2];
+  r.rig.grip_gap0 = v[3];
+  r.rig.gauge0 = v[4];
+  r.max_steps = static_cast<std::int64_t>(v[5]);
+  r.floaters_removed = static_cast<int>(v[6]);
+  r.critical_dt = v[7];
+  s.model.grain_g.clear();
+  for (std::size_t g = 8; g < v.size(); g += 9) {
+    Mat3 m;
+    for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = v[g + static_cast<std::size_t>(k)];
+    s.model.grain_g.push_back(m);
+  }
+  std::size_t at = 0;
+  for (auto* list : {&r.rig.grip_bottom, &r.rig.grip_top, &r.rig.marker_low, &r.rig.marker_high}) {
+    if (at >= d.loading_ids.size()) throw InputError("checkpoint '" + path + "': loading ids are malformed");
+    const std::size_t n = d.loading_ids[at++];
+    if (at + n > d.loading_ids.size()) throw InputError("checkpoint '" + path + "': loading ids are malformed");
+    list->assign(d.loading_ids.begin() + static_cast<std::ptrdiff_t>(at),
+                 d.loading_ids.begin() + static_cast<std::ptrdiff_t>(at + n));
+    for (std::uint32_t e : *list)
+      if (e >= s.elements.size()) throw InputError("checkpoint '" + path + "': loading ids are out of range");
+    at += n;
+  }
+}
+
+CheckpointData capture(const System& s, const RunState& r, std::uint64_t config_hash) {
+  CheckpointData d;
+  d.elements = s.elements;
+  d.bonds = s.bonds;
+  d.cell = s.cell;
+  d.dt = s.dt;
+  d.time = s.time;
+  d.step = s.step;
+  d.counters = {s.counters.broken_tension, s.counters.broken_shear, s.counters.reformed,
+                s.counters.failed_permanently, s.counters.created};
+  d.config_hash = config_hash;
+  pack_run_state(r, s, d);
+  return d;
+}
+
+RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunState& st, bool resumed);
+
+}  // namespace
+
 RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  const auto t_start = std::chrono::steady_clock::now();
-  std::ostream& log = std::cout;
-
   Assembly a = build_assembly(config);
   System& s = a.system;
   config.require(a.geometry.shape != SpecimenShape::periodic, "specimen.shape",
@@ -85,39 +158,110 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   for (double r : s.elements.radius) r_max = std::max(r_max, r);
   double ramp = config.get_real("loading.ramp_time");
   if (ramp <= 0) ramp = 3.0 * a.geometry.total_length() / std::sqrt(s.model.bond.modulus / s.model.density);
-  const TensileRig rig = setup_tensile(s, a.geometry, config.get_real("loading.velocity"),
-                                       grip_hold_length(config, a.geometry, r_max), ramp);
+  RunState st;
+  st.rig = setup_tensile(s, a.geometry, config.get_real("loading.velocity"),
+                         grip_hold_length(config, a.geometry, r_max), ramp);
+  st.floaters_removed = a.floaters_removed;
+  st.critical_dt = a.critical_dt;
   evaluate_forces(s, true);
+  const double max_strain = config.get_real("loading.max_strain");
+  st.max_steps = config.get_int("loading.max_steps");
+  // Without a step limit, stop at three times the steps the grips need to reach max_strain.
+  if (st.max_steps <= 0)
+    st.max_steps = static_cast<std::int64_t>(
+        std::ceil(3.0 * (max_strain * st.rig.grip_gap0 / (2.0 * st.rig.velocity) + 0.5 * ramp) / s.dt));
+  fs::create_directories(opt.out_dir);
+  write_file_atomically(opt.out_dir / "config.yaml", to_yaml(config));
+  return run_loop(config, opt, s, st, false);
+}
 
+RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  const fs::path config_path = dir / "config.yaml";
+  if (!fs::exists(config_path)) throw InputError("--resume " + dir.string() + ": no config.yaml there; is it a demcp run folder?");
+  const Config config = load_config(config_path.string(), {});
+  const int keep = static_cast<int>(config.get_int("checkpoint.keep"));
+  CheckpointRotation rotation(dir / "checkpoint", static_cast<std::size_t>(keep));
+  const auto latest = rotation.latest();
+  if (!latest) throw InputError("--resume " + dir.string() + ": no checkpoint in " + (dir / "checkpoint").string());
+  CheckpointData d = read_checkpoint(*latest);
+  if (d.config_hash != config_hash(config))
+    throw InputError("checkpoint '" + latest->string() + "': it was written with a different configuration than " +
+                     config_path.string() + " (edited since?)");
+  System s;
+  s.model = model_from_config(config);
+  s.elements = std::move(d.elements);
+  s.bonds = std::move(d.bonds);
+  s.cell = d.cell;
+  s.dt = d.dt;
+  s.time = d.time;
+  s.step = d.step;
+  s.counters = {d.counters.broken_tension, d.counters.broken_shear, d.counters.reformed,
+                d.counters.failed_permanently, d.counters.created};
+  RunState st;
+  unpack_run_state(d, latest->string(), st, s);
+  build_adjacency(s);
+  RunOptions o = opt;
+  o.out_dir = dir;
+  return run_loop(config, o, s, st, true);
+}
+
+namespace {
+
+RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunState& st, bool resumed) {
+  const auto t_start = std::chrono::steady_clock::now();
+  std::ostream& log = std::cout;
+  const TensileRig& rig = st.rig;
   const double max_strain = config.get_real("loading.max_strain");
   const double drop = config.get_real("loading.fracture_drop");
-  std::int64_t max_steps = opt.max_steps > 0 ? opt.max_steps : config.get_int("loading.max_steps");
-  // Without a step limit, stop at three times the steps the grips need to reach max_strain.
-  const double grip_steps = (max_strain * rig.grip_gap0 / (2.0 * rig.velocity) + 0.5 * ramp) / s.dt;
-  if (max_steps <= 0) max_steps = static_cast<std::int64_t>(std::ceil(3.0 * grip_steps));
+  const std::int64_t max_steps = opt.max_steps > 0 ? opt.max_steps : st.max_steps;
   const auto record_every = config.get_int("output.record_every");
   const auto vtk_every = config.get_int("output.vtk_every");
   const auto progress_every = config.get_int("output.progress_every");
+  const std::int64_t checkpoint_every = opt.checkpoint_every >= 0 ? opt.checkpoint_every : config.get_int("checkpoint.every");
   const bool vtk = config.get_bool("output.vtk");
+  const std::uint64_t hash = config_hash(config);
+  CheckpointRotation checkpoints(opt.out_dir / "checkpoint", static_cast<std::size_t>(config.get_int("checkpoint.keep")));
 
-  fs::create_directories(opt.out_dir);
-  write_file_atomically(opt.out_dir / "config.yaml", to_yaml(config));
-  CsvWriter csv(opt.out_dir / "stress_strain.csv", csv_columns);
+  const auto step0 = static_cast<std::int64_t>(s.step);
+  CsvWriter csv = resumed ? CsvWriter::reopen(opt.out_dir / "stress_strain.csv", csv_columns, step0)
+                          : CsvWriter(opt.out_dir / "stress_strain.csv", csv_columns);
   std::optional<PvdSeries> series;
-  if (vtk) series.emplace(opt.out_dir / "vtk" / "series.pvd");
-
-  const int threads = omp_get_max_threads();
-  if (!opt.quiet) {
-    log << "demcp " << DEMCP_VERSION << ": tensile test, config " << opt.config_source << "\n"
-        << "  " << s.elements.size() << " elements, " << s.bonds.size() << " bonds, " << s.model.grain_g.size()
-        << " grains, " << a.floaters_removed << " floaters removed\n"
-        << "  dt " << s.dt << " s (critical " << a.critical_dt << " s), grip speed " << rig.velocity
-        << " m/s, up to " << max_steps << " steps, " << threads << " threads\n"
-        << "  output " << opt.out_dir.string() << "\n";
+  if (vtk) {
+    if (resumed) series.emplace(PvdSeries::reopen(opt.out_dir / "vtk" / "series.pvd", step0));
+    else series.emplace(opt.out_dir / "vtk" / "series.pvd");
   }
 
   std::vector<double> strains, stresses;
   double peak = 0;
+  if (resumed) {
+    // The curve so far, from the rows kept in the CSV.
+    std::ifstream in(opt.out_dir / "stress_strain.csv");
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      std::stringstream ls(line);
+      std::string cell;
+      while (std::getline(ls, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+      if (row.size() < 5) continue;
+      strains.push_back(row[2]);
+      stresses.push_back(row[4]);
+      peak = std::max(peak, row[4]);
+    }
+  }
+
+  const int threads = omp_get_max_threads();
+  if (!opt.quiet) {
+    log << "demcp " << DEMCP_VERSION << ": tensile test, config " << opt.config_source
+        << (resumed ? " (resumed at step " + std::to_string(s.step) + ")" : "") << "\n"
+        << "  " << s.elements.size() << " elements, " << s.bonds.size() << " bonds, " << s.model.grain_g.size()
+        << " grains, " << st.floaters_removed << " floaters removed\n"
+        << "  dt " << s.dt << " s (critical " << st.critical_dt << " s), grip speed " << rig.velocity
+        << " m/s, up to " << max_steps << " steps, " << threads << " threads\n"
+        << "  output " << opt.out_dir.string() << "\n";
+  }
+
   bool fractured = false;
   auto write_vtk_frame = [&]() {
     if (!series) return;
@@ -143,11 +287,14 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
     peak = std::max(peak, r.stress);
     return r;
   };
+  auto checkpoint = [&]() { checkpoints.write(s.step, capture(s, st, hash)); };
 
   ProgressLine progress(static_cast<double>(s.elements.size()) * static_cast<double>(max_steps),
                         stdout_is_terminal(), opt.quiet, log);
-  record();
-  write_vtk_frame();
+  if (!resumed) {
+    record();
+    write_vtk_frame();
+  }
   TensileReading last{};
   const auto t_loop = std::chrono::steady_clock::now();
   while (static_cast<std::int64_t>(s.step) < max_steps) {
@@ -163,6 +310,7 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
       }
     }
     if (vtk_every > 0 && s.step % static_cast<std::uint64_t>(vtk_every) == 0) write_vtk_frame();
+    if (checkpoint_every > 0 && s.step % static_cast<std::uint64_t>(checkpoint_every) == 0) checkpoint();
     if (s.step % static_cast<std::uint64_t>(progress_every) == 0) {
       if (!on_record) check_finite(s);
       const double fraction = std::max(std::max(last.strain, last.grip_strain) / max_strain,
@@ -181,10 +329,10 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   const double loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop).count();
   if (s.step % static_cast<std::uint64_t>(record_every) != 0) record();
   if (vtk_every == 0 || s.step % static_cast<std::uint64_t>(vtk_every) != 0) write_vtk_frame();
-
+  if (checkpoint_every <= 0 || s.step % static_cast<std::uint64_t>(checkpoint_every) != 0) checkpoint();
   const CurveMetrics m = compute_curve_metrics(strains, stresses, drop);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const double steps_per_s = loop_s > 0 ? static_cast<double>(s.step) / loop_s : 0.0;
+  const double steps_per_s = loop_s > 0 ? static_cast<double>(s.step - static_cast<std::uint64_t>(step0)) / loop_s : 0.0;
   nlohmann::json j;
   j["n_elements"] = s.elements.size();
   j["n_bonds"] = s.bonds.size();
@@ -208,8 +356,8 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   j["bonds_failed_permanently"] = s.counters.failed_permanently;
   j["bonds_created"] = s.counters.created;
   j["gauge_area_m2"] = rig.area;
-  j["floaters_removed"] = a.floaters_removed;
-  j["critical_dt_s"] = a.critical_dt;
+  j["floaters_removed"] = st.floaters_removed;
+  j["critical_dt_s"] = st.critical_dt;
   write_json_atomically(opt.out_dir / "summary.json", j);
 
   if (config.get_bool("output.plot")) {
@@ -230,5 +378,7 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   }
   return {s.step, wall, fractured};
 }
+
+}  // namespace
 
 }  // namespace demcp

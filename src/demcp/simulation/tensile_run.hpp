@@ -15,6 +15,8 @@ struct RunOptions {
   std::int64_t max_steps = 0;  // from the command line; 0 = the config's loading.max_steps
   int threads = 0;             // 0 = all cores
   std::string config_source;   // the config file, or "built-in default"
+  bool resume = false;         // continue the run in out_dir from its latest checkpoint
+  std::int64_t checkpoint_every = -1;  // from the command line; -1 = the config's checkpoint.every
 };
 
 struct RunOutcome {
@@ -27,6 +29,12 @@ struct RunOutcome {
 // stress_strain.png into out_dir (which must exist and be empty). NaN or blow-up throws
 // NumericalError after the outputs already written are closed in a valid state.
 RunOutcome run_tensile_test(const Config& config, const RunOptions& options);
+
+// `demcp run --resume DIR`: continues the run in DIR from its latest checkpoint with the resolved
+// config DIR/config.yaml, appending to its CSV and VTU series (rows and frames after the checkpoint
+// are dropped first, so none is duplicated or missing). The result is bit-identical to a run that
+// was never interrupted.
+RunOutcome resume_tensile_test(const std::filesystem::path& dir, const RunOptions& options);
 
 // Where a run goes when --out is not given: results/<name>/, or results/<name>-2/, -3/... when taken.
 std::filesystem::path default_output_dir(const std::string& name);
