@@ -77,6 +77,7 @@ void gather_forces(System& s) {
     e.force[el] = f;
     e.torque[el] = t;
   }
+  if (s.model.contact.enabled) gather_contact_forces(s);
   // Grip reactions: a serial sum in element order (deterministic).
   Vec3 bottom = Vec3::Zero(), top = Vec3::Zero();
   for (std::size_t el = 0; el < e.size(); ++el) {

@@ -11,8 +11,24 @@ namespace demcp::cpu {
 
 // Stage: evaluate every bond into bond-indexed outputs and flag bonds whose strength is exceeded.
 void evaluate_bonds(System& s);
+// Many-body term (THEORY.md §2.3; manybody_stage.cpp). Recomputes its data when stale or when the
+// adjacency changed: the reference vectors from x_ref and the current cell (so call it, or evaluate
+// once, before the cell is strained), Ω_i and ΔC per grain; then V_i⁻¹ over the intact bonds.
+// Does nothing (and frees the data) when manybody.type is none.
+void refresh_manybody(System& s);
+// Stage, between evaluate_bonds and gather_forces: per element, its term's forces on its neighbours;
+// then per bond, the pair force they add up to along it, added to force_j. (Element i's term puts
+// f_ij on j and −f_ij on i, so bond b = (i, j) carries f_ij − f_ji on j: the gather, grip reactions
+// and the Love–Weber stress then include the term.) Skipped when manybody.type is none.
+void evaluate_manybody(System& s);
+// Many-body energy Σ_i E_i (J) at the current positions; refresh_manybody must be current.
+double manybody_energy(const System& s);
 // Stage: per element, add the outputs of its bonds in bond-id order; measure grip reactions.
 void gather_forces(System& s);
+// Stage (contact on): refresh the contact list if stale and evaluate each contact's force.
+void evaluate_contacts(System& s);
+// Adds the contact forces to each element's resultant (called by gather_forces).
+void gather_contact_forces(System& s);
 // Stage: replace resultant forces and moments by their locally damped values (free elements only);
 // when measure is set, also fill s.measures' quasi-static figures.
 void damp_forces(System& s, bool measure);

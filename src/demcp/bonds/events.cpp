@@ -134,6 +134,7 @@ void apply_bond_events(System& s) {
       B.mt[b] = 0;
       B.mb[b] = Vec3::Zero();
       ++s.counters.failed_permanently;
+      s.manybody.stale = true;  // V_i of both ends is recomputed over the remaining bonds
     }
   }
   s.events.clear();

@@ -183,7 +183,16 @@ const std::vector<ParamSpec>& parameter_table() {
        .doc = "Many-body correction on each element's best-fit local strain: none, the volumetric "
               "term ½K_vΩθ² (THEORY.md §2.2) or the full ΔC (§2.3)."},
       {.key = "manybody.K_v", .type = real, .unit = "Pa", .default_value = "0", .min = 0,
-       .doc = "K_v of the volumetric term; it adds K_v to C11 and C12 and nothing to C44."},
+       .doc = "K_v of the volumetric term ΔC = K_v I⊗I (local_strain adds it to its cubic ΔC too); it "
+              "adds K_v to C11 and C12 and nothing to C44."},
+      {.key = "manybody.dC11", .type = real, .unit = "Pa", .default_value = "0",
+       .doc = "ΔC11 of the cubic ΔC of local_strain, in the crystal frame (rotated into each grain); "
+              "it adds to C11. For an FCC packing with k_n + k_s = a·C44: C11 − 2C44 (THEORY.md §2.3)."},
+      {.key = "manybody.dC12", .type = real, .unit = "Pa", .default_value = "0",
+       .doc = "ΔC12 of local_strain (crystal frame); it adds to C12. FCC packing: C12 − (k_n − k_s)/a."},
+      {.key = "manybody.dC44", .type = real, .unit = "Pa", .default_value = "0",
+       .doc = "ΔC44 of local_strain (crystal frame); it adds to C44. ΔC may be indefinite: the pair "
+              "bonds must carry the modes the local strain cannot see (THEORY.md §2.3)."},
 
       {.key = "dynamics.damping", .type = real, .default_value = "0.7", .min = 0, .max = 1,
        .max_exclusive = true,

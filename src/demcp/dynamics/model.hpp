@@ -47,11 +47,26 @@ struct ContactModel {
   double modulus = 200e9;  // compression-only contact stiffness k = modulus π R̄² / (Ri + Rj)
 };
 
+enum class ManyBodyType : std::uint8_t { none, volumetric, local_strain };
+
+// Per-element energy on the best-fit local strain (THEORY.md §2.3, MODEL.md §4):
+// ΔC = K_v I⊗I + (local_strain only) cubic(dC11, dC12, dC44) in the crystal frame, rotated into each
+// grain's sample frame at assembly.
+struct ManyBodyModel {
+  ManyBodyType type = ManyBodyType::none;
+  double K_v = 0;                     // volumetric modulus of the term (Pa)
+  double dC11 = 0, dC12 = 0, dC44 = 0;  // cubic ΔC, crystal frame (Pa)
+  // Open specimens: element volume Ω_i = (4/3 π R_i³) / solid_fraction, the bulk packing fraction
+  // (periodic cells use the cell volume instead). 0.64: random close packing.
+  double solid_fraction = 0.64;
+};
+
 struct Model {
   BondModel bond;
   HardeningModel hardening;
   DampingModel damping;
   ContactModel contact;
+  ManyBodyModel manybody;
   DirectionLaw normal_law;  // direction factor of k̄n in the crystal frame (MODEL.md §4)
   DirectionLaw shear_law;   // direction factor of k̄s
   std::vector<Mat3> grain_g;  // per grain: sample -> crystal rotation g

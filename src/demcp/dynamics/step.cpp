@@ -13,6 +13,8 @@ namespace demcp {
 
 void evaluate_forces(System& s, bool measure) {
   cpu::evaluate_bonds(s);      // bond springs and failure criteria, per bond
+  cpu::evaluate_manybody(s);   // local-strain term, added to the bonds as pair forces
+  if (s.model.contact.enabled) cpu::evaluate_contacts(s);  // compression-only contact of unbonded pairs
   cpu::gather_forces(s);       // resultant force and moment per element, grip reactions
   cpu::damp_forces(s, measure);  // local and viscous damping on free elements
 }

@@ -8,6 +8,8 @@
 #include "demcp/core/cell.hpp"
 #include "demcp/core/elements.hpp"
 #include "demcp/dynamics/model.hpp"
+#include "demcp/neighbor/pair_search.hpp"
+#include "demcp/manybody/local_strain_energy.hpp"
 
 namespace demcp {
 
@@ -27,6 +29,35 @@ struct StepMeasures {
   double mean_bond_force = 0;        // over intact bonds (N)
 };
 
+// Precomputed data and scratch of the many-body term (THEORY.md §2.3), empty when it is off.
+// Per adjacency entry k (element e, bond b): the reference vector from e to the other end of b, taken
+// from x_ref; its copy X_active, zero once b has failed (a zero vector adds nothing to V, W or the
+// forces, so failed bonds drop out without reordering); and e's term's force on that neighbour.
+struct ManyBodyData {
+  std::vector<Vec3> X_ref;                 // per entry (m)
+  std::vector<Vec3> X_active;              // per entry (m)
+  std::vector<Vec3> x;                     // per entry, scratch: current vector (m)
+  std::vector<Vec3> f;                     // per entry: force of the element's term on the neighbour (N)
+  std::vector<std::uint32_t> slot;         // per bond end 2b + (1 at the j end): its adjacency entry
+  std::vector<ManyBodyPrecompute> pre;     // per element: V⁻¹ over intact bonds, validity
+  std::vector<double> omega;               // per element: volume Ω_i (m³)
+  std::vector<Mat6> dC;                    // per grain: ΔC in the sample frame (Pa)
+  bool stale = true;  // set when a bond failed: X_active and pre are recomputed before the next use
+};
+
+inline constexpr std::uint32_t no_bond = 0xffffffffu;
+
+// Compression-only contact candidates (MODEL.md §3): a Verlet list of near pairs, rebuilt when any
+// element has moved half the skin since the last build.
+struct ContactList {
+  std::vector<PairCandidate> pairs;   // sorted by (i, j)
+  std::vector<std::uint32_t> bond;    // the pair's bond, or no_bond
+  std::vector<Vec3> force_j;          // last evaluation: force on j (N)
+  BondAdjacency adjacency;            // per-element contact lists, same encoding as bonds
+  std::vector<Vec3> x_at_build;
+  double skin = 0;
+};
+
 struct System {
   Model model;
   Elements elements;
@@ -38,6 +69,8 @@ struct System {
   std::uint64_t step = 0;
   BondCounters counters;
   StepMeasures measures;
+  ManyBodyData manybody;
+  ContactList contacts;
   std::vector<std::uint32_t> events;  // scratch: bonds whose criterion was met this step, in id order
   std::vector<std::uint32_t> visit_stamp;  // scratch for neighbourhood walks (hardening), per bond
   std::vector<std::uint32_t> element_stamp;  // the same, per element

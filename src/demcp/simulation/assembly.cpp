@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "demcp/backend/cpu.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/crystal/grains.hpp"
 #include "demcp/crystal/orientation.hpp"
@@ -89,10 +90,26 @@ Model model_from_config(const Config& c) {
   m.damping.viscous = c.get_real("dynamics.viscous_damping");
   m.contact.enabled = c.get_bool("contact.enabled");
   // Declared in the schema but not yet computed by the engine: refuse rather than silently ignore.
-  c.require(!m.contact.enabled, "contact.enabled", "compression-only contact is not implemented yet; set it to false");
   c.require(!b.rewiring, "bonds.rewiring", "rewiring is not implemented yet; set it to false");
-  c.require(c.get_string("manybody.type") == "none", "manybody.type",
-            "the many-body term is not yet wired into the time step (its kernel is in manybody/); use none");
+  ManyBodyModel& mb = m.manybody;
+  const std::string mb_type = c.get_string("manybody.type");
+  mb.type = mb_type == "volumetric"     ? ManyBodyType::volumetric
+            : mb_type == "local_strain" ? ManyBodyType::local_strain
+                                        : ManyBodyType::none;
+  mb.K_v = c.get_real("manybody.K_v");
+  mb.dC11 = c.get_real("manybody.dC11");
+  mb.dC12 = c.get_real("manybody.dC12");
+  mb.dC44 = c.get_real("manybody.dC44");
+  c.require(mb.type == ManyBodyType::local_strain || (mb.dC11 == 0 && mb.dC12 == 0 && mb.dC44 == 0),
+            "manybody.dC11", "the cubic ΔC is used only by manybody.type local_strain; set it or leave ΔC at 0");
+  // Bulk solid fraction of the packing, for Ω_i of open specimens: the lattice's own (π/(3√2) FCC,
+  // π√3/8 BCC, π/6 SC), 1 − porosity for a random packing, random close packing for a file.
+  const std::string packing = c.get_string("packing.type");
+  mb.solid_fraction = packing == "fcc"      ? M_PI / (3.0 * std::sqrt(2.0))
+                      : packing == "bcc"    ? M_PI * std::sqrt(3.0) / 8.0
+                      : packing == "sc"     ? M_PI / 6.0
+                      : packing == "random" ? 1.0 - c.get_real("packing.porosity")
+                                            : 0.64;
   m.contact.modulus = c.get_real("contact.modulus");
   m.normal_law = direction_law_from_config(c, "anisotropy.normal");
   m.shear_law = direction_law_from_config(c, "anisotropy.shear");
@@ -261,6 +278,7 @@ Assembly build_assembly(const Config& c) {
     s.dt = dt_user > 0 ? dt_user : safety * a.critical_dt;
   }
   for (std::size_t k = 0; k < e.size(); ++k) e.x_ref[k] = e.x[k];
+  cpu::refresh_manybody(s);  // reference vectors of the many-body term: the assembled geometry
   return a;
 }
 

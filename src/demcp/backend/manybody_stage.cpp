@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: MIT
+// The many-body stage (THEORY.md §2.3, MODEL.md §4): element terms in parallel over elements into
+// entry-indexed outputs, then a pass over bonds that turns them into pair forces, so each output is
+// written by one loop index only (STYLE.md B6).
+#include <cmath>
+#include <stdexcept>
+
+#include "demcp/backend/cpu.hpp"
+#include "demcp/bonds/network.hpp"
+#include "demcp/crystal/orientation.hpp"
+
+namespace demcp::cpu {
+
+namespace {
+
+bool manybody_on(const System& s) { return s.model.manybody.type != ManyBodyType::none; }
+
+bool reference_current(const System& s) {
+  const ManyBodyData& M = s.manybody;
+  return M.X_ref.size() == s.adjacency.entries.size() && M.pre.size() == s.elements.size() &&
+         M.slot.size() == 2 * s.bonds.size();
+}
+
+// ΔC in the crystal frame: the volumetric part, plus the cubic part for local_strain.
+Mat6 crystal_dC(const ManyBodyModel& m) {
+  Mat6 dC = volumetric_dC(m.K_v);
+  if (m.type == ManyBodyType::local_strain) dC += cubic_voigt(m.dC11, m.dC12, m.dC44);
+  return dC;
+}
+
+// Reference vectors, bond slots, element volumes and per-grain ΔC for the current adjacency.
+void capture_reference(System& s) {
+  ManyBodyData& M = s.manybody;
+  const Elements& e = s.elements;
+  const BondAdjacency& adj = s.adjacency;
+  const Bonds& B = s.bonds;
+  const std::size_t n = e.size(), entries = adj.entries.size();
+  M.X_ref.resize(entries);
+  M.X_active.resize(entries);
+  M.x.assign(entries, Vec3::Zero());
+  M.f.assign(entries, Vec3::Zero());
+  M.slot.assign(2 * B.size(), 0);
+  for (std::size_t k = 0; k < entries; ++k) {
+    const std::uint32_t entry = adj.entries[k];
+    const std::uint32_t b = entry >> 1;
+    Vec3 l = e.x_ref[B.j[b]] - e.x_ref[B.i[b]];
+    if (s.cell.periodic) l += s.cell.shift(B.image[b]);
+    M.X_ref[k] = (entry & 1u) ? Vec3(-l) : l;
+    M.slot[entry] = static_cast<std::uint32_t>(k);
+  }
+  // Ω_i: sphere volume over the solid fraction; a periodic cell knows its own, V_cell / Σ V_sphere
+  // (a³/4 per element for FCC).
+  M.omega.resize(n);
+  double solid = 0;
+  for (std::size_t el = 0; el < n; ++el) {
+    M.omega[el] = 4.0 / 3.0 * M_PI * std::pow(e.radius[el], 3);
+    solid += M.omega[el];
+  }
+  const double scale = s.cell.periodic ? s.cell.volume() / solid : 1.0 / s.model.manybody.solid_fraction;
+  for (double& w : M.omega) w *= scale;
+  // ΔC of each grain in the sample frame, R = gᵀ (crystal/orientation.hpp).
+  const Mat6 dC = crystal_dC(s.model.manybody);
+  M.dC.clear();
+  if (s.model.grain_g.empty()) M.dC.push_back(dC);
+  for (const Mat3& g : s.model.grain_g) M.dC.push_back(rotate_voigt_stiffness(dC, g.transpose()));
+  M.pre.resize(n);
+}
+
+}  // namespace
+
+void refresh_manybody(System& s) {
+  if (!manybody_on(s)) {
+    s.manybody = ManyBodyData{};
+    return;
+  }
+  if (!reference_current(s)) capture_reference(s);
+  ManyBodyData& M = s.manybody;
+  const BondAdjacency& adj = s.adjacency;
+  for (std::size_t k = 0; k < adj.entries.size(); ++k)
+    M.X_active[k] = s.bonds.state[adj.entries[k] >> 1] == BondState::intact ? M.X_ref[k] : Vec3::Zero();
+  // V_i over the intact bonds; < 3 non-coplanar ones switch the element's term off (THEORY.md §2.3).
+  for (std::size_t el = 0; el < s.elements.size(); ++el) {
+    const std::uint32_t begin = adj.offset[el];
+    M.pre[el] = manybody_precompute(M.X_active.data() + begin, static_cast<int>(adj.offset[el + 1] - begin));
+  }
+  M.stale = false;
+}
+
+void evaluate_manybody(System& s) {
+  if (!manybody_on(s)) return;
+  if (s.manybody.stale || !reference_current(s)) refresh_manybody(s);
+  ManyBodyData& M = s.manybody;
+  const BondAdjacency& adj = s.adjacency;
+  const Elements& e = s.elements;
+  const auto n = static_cast<std::ptrdiff_t>(e.size());
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
+    const auto el = static_cast<std::size_t>(ei);
+    const std::uint32_t begin = adj.offset[el], end = adj.offset[el + 1];
+    for (std::uint32_t k = begin; k < end; ++k) {
+      const std::uint32_t entry = adj.entries[k];
+      const Vec3 l = bond_branch(s, entry >> 1);
+      M.x[k] = (entry & 1u) ? Vec3(-l) : l;
+    }
+    const std::size_t grain = M.dC.size() == 1 ? 0 : static_cast<std::size_t>(e.grain[el]);
+    manybody_energy_forces(M.X_active.data() + begin, M.x.data() + begin, static_cast<int>(end - begin),
+                           M.pre[el], M.omega[el], M.dC[grain], M.f.data() + begin);
+  }
+  Bonds& B = s.bonds;
+  const auto nb = static_cast<std::ptrdiff_t>(B.size());
+#pragma omp parallel for schedule(static) if (nb > 4096)
+  for (std::ptrdiff_t bi = 0; bi < nb; ++bi) {
+    const auto b = static_cast<std::size_t>(bi);
+    // On j: i's term's force on j, and j's own term's reaction to its force on i.
+    if (B.state[b] == BondState::intact) B.force_j[b] += M.f[M.slot[2 * b]] - M.f[M.slot[2 * b + 1]];
+  }
+}
+
+double manybody_energy(const System& s) {
+  if (!manybody_on(s)) return 0.0;
+  if (s.manybody.stale || !reference_current(s))
+    throw std::logic_error("manybody_energy: call refresh_manybody after the bonds changed");
+  const ManyBodyData& M = s.manybody;
+  const BondAdjacency& adj = s.adjacency;
+  std::vector<Vec3> x, f;
+  double energy = 0;
+  for (std::size_t el = 0; el < s.elements.size(); ++el) {
+    const std::uint32_t begin = adj.offset[el], end = adj.offset[el + 1];
+    x.resize(end - begin);
+    f.resize(end - begin);
+    for (std::uint32_t k = begin; k < end; ++k) {
+      const std::uint32_t entry = adj.entries[k];
+      const Vec3 l = bond_branch(s, entry >> 1);
+      x[k - begin] = (entry & 1u) ? Vec3(-l) : l;
+    }
+    const std::size_t grain = M.dC.size() == 1 ? 0 : static_cast<std::size_t>(s.elements.grain[el]);
+    energy += manybody_energy_forces(M.X_active.data() + begin, x.data(), static_cast<int>(end - begin), M.pre[el],
+                                     M.omega[el], M.dC[grain], f.data());
+  }
+  return energy;
+}
+
+}  // namespace demcp::cpu
