@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+// Packings: files from other codes (Yade SpherePack text, CSV), lattices, the random packing's density,
+// and the dog-bone outline (MODEL.md §2).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "demcp/packing/packing.hpp"
+#include "demcp/packing/specimen.hpp"
+#include "demcp/util/error.hpp"
+
+using namespace demcp;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("demcp_packing_" + std::to_string(getpid()) + "_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+TEST(PackingFile, ReadsYadeSpherePackText) {
+  // Yade's SpherePack.save writes "x y z r" per line after a comment header (plus a clump id column).
+  const fs::path p = write("yade.txt", "##PERIODIC:: 0 0 0\n1e-3 2e-3 3e-3 1e-4 -1\n\n2e-3 2e-3 3e-3 2e-4 -1\n");
+  const Packing k = read_packing_file(p.string());
+  ASSERT_EQ(k.x.size(), 2u);
+  EXPECT_DOUBLE_EQ(k.radius[1], 2e-4);
+  // Positions are shifted so the packing's bounding box starts at 0; relative positions are kept.
+  EXPECT_DOUBLE_EQ((k.x[1] - k.x[0]).x(), 1e-3);
+  EXPECT_DOUBLE_EQ(k.x[0].y(), 2e-4);  // y - (lowest y - largest radius reaching down) = 2e-3 - (2e-3 - 2e-4)
+}
+
+TEST(PackingFile, ReadsCsvWithNamedColumnsInAnyOrder) {
+  const fs::path p = write("pack.csv", "radius,z,y,x\n1e-4,3e-3,2e-3,1e-3\n1e-4,3e-3,2e-3,1.2e-3\n");
+  const Packing k = read_packing_file(p.string());
+  ASSERT_EQ(k.x.size(), 2u);
+  EXPECT_DOUBLE_EQ(k.radius[0], 1e-4);
+  EXPECT_NEAR((k.x[1] - k.x[0]).x(), 2e-4, 1e-18);
+}
+
+TEST(PackingFile, BadFilesNameTheFileAndLine) {
+  try {
+    read_packing_file(write("bad.txt", "1 2 3 0.1\n1 2 x 0.1\n").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.txt:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("packing.file"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_packing_file(write("neg.txt", "1 2 3 -0.1\n").string()), InputError);
+  EXPECT_THROW(read_packing_file("/nonexistent/pack.txt"), InputError);
+  EXPECT_THROW(read_packing_file(write("nocol.csv", "x,y,z\n1,2,3\n").string()), InputError);
+}
+
+TEST(Lattice, CountsAndTouchingSpheres) {
+  const Packing fcc = lattice_packing(LatticeType::fcc, 0.5, {3, 3, 3});
+  EXPECT_EQ(fcc.x.size(), 108u);
+  // Touching spheres: the solid fraction is the lattice's packing fraction, π/(3√2) for FCC.
+  EXPECT_NEAR(solid_fraction(fcc), M_PI / (3 * std::sqrt(2.0)), 1e-12);
+  EXPECT_NEAR(solid_fraction(lattice_packing(LatticeType::bcc, 0.5, {3, 3, 3})), M_PI * std::sqrt(3.0) / 8, 1e-12);
+  EXPECT_NEAR(solid_fraction(lattice_packing(LatticeType::sc, 0.5, {3, 3, 3})), M_PI / 6, 1e-12);
+}
+
+TEST(RandomPacking, ReachesTheTargetPorosityDeterministically) {
+  RandomPackingParams p;
+  p.box = Vec3(3e-3, 3e-3, 3e-3);
+  p.radius_min = 1.5e-4;
+  p.radius_max = 2.5e-4;
+  p.porosity = 0.38;
+  const Packing a = random_packing(p), b = random_packing(p);
+  // The element count is chosen from the mean sphere volume, so the solid fraction matches the
+  // target to the sampling error of the radii (a few per cent for ~700 spheres).
+  EXPECT_NEAR(solid_fraction(a), 1 - p.porosity, 0.03);
+  ASSERT_EQ(a.x.size(), b.x.size());
+  for (std::size_t k = 0; k < a.x.size(); ++k) EXPECT_EQ(a.x[k], b.x[k]);
+  for (double r : a.radius) {
+    EXPECT_GE(r, p.radius_min);
+    EXPECT_LE(r, p.radius_max);
+  }
+}
+
+TEST(Specimen, DogboneOutlineFollowsAstmProportions) {
+  SpecimenGeometry g;  // D = 5 mm, gauge 4D, fillet radius D, grips 1.5D × D
+  EXPECT_DOUBLE_EQ(g.radius_at(0), 2.5e-3);
+  EXPECT_DOUBLE_EQ(g.radius_at(9.99e-3), 2.5e-3);
+  // The fillet is tangent to the gauge and meets the grip radius after sqrt(r² - (r - Δr)²).
+  EXPECT_NEAR(g.fillet_length(), std::sqrt(25e-6 - 3.75e-3 * 3.75e-3), 1e-15);
+  EXPECT_NEAR(g.radius_at(10e-3 + g.fillet_length()), 3.75e-3, 1e-12);
+  EXPECT_DOUBLE_EQ(g.radius_at(g.total_length() / 2), 3.75e-3);
+  EXPECT_NEAR(g.gauge_area(), M_PI * 6.25e-6, 1e-18);
+  EXPECT_TRUE(g.contains(Vec3(0, 2.4e-3, 0)));
+  EXPECT_FALSE(g.contains(Vec3(0, 2.6e-3, 0)));
+  EXPECT_TRUE(g.contains(Vec3(0, 3.7e-3, 0.5 * g.total_length() - 1e-4)));
+}
