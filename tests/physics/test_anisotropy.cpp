@@ -188,13 +188,14 @@ TEST(Anisotropy, MaterialTable) {
   }
 }
 
-// Materials with C12 <= C44 and a Zener ratio the model reaches are fitted within 5 % on a
-// 485-element packing; Si needs <111> lobes (Z = 1.56), Cr <100> lobes (Z = 0.69). The fitted
+// Materials with C12 <= C44 and a Zener ratio the model reaches are fitted within 5 % on the default
+// probe cell (about 1 200 elements, what `demcp fit` uses); Si needs <111> lobes (Z = 1.56), Cr <100>
+// lobes (Z = 0.69). A 485-element cell reaches too narrow a Zener range for Cr. The fitted
 // parameters, run through the ordinary configuration path, give back the achieved constants (to the
 // relaxation tolerance).
 TEST(Anisotropy, FitReachesMaterialsInsideTheDomain) {
   point_at_source_data();
-  const Config base = periodic_config(kSmallCell, {});
+  const Config base = default_config({});
   for (const char* id : {"si", "cr"}) {
     const CubicTarget t = material_constants(id);
     const FitResult r = fit_pair_model(t, base);
