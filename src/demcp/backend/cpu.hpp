@@ -38,8 +38,8 @@ void half_kick(System& s);
 void drift(System& s);
 // Collects flagged bonds into s.events in id order.
 void collect_bond_events(System& s);
-// Kinetic energy of all elements, translational and rotational (J), with the true (unscaled) inertia
-// if inv_mass has been density-scaled the caller must account for it.
+// Kinetic energy of all elements, translational and rotational (J), with the inertia the dynamics use
+// (density-scaled when density scaling is on).
 double kinetic_energy(const System& s);
 // Elastic energy stored in all intact bonds (J).
 double bond_energy(const System& s);

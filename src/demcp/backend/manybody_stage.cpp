@@ -21,6 +21,16 @@ bool reference_current(const System& s) {
          M.slot.size() == 2 * s.bonds.size();
 }
 
+// Current vectors to element el's bonded neighbours, in its adjacency order (x_j - x_i, flipped at j ends).
+void current_vectors(const System& s, std::size_t el, Vec3* out) {
+  const BondAdjacency& adj = s.adjacency;
+  for (std::uint32_t k = adj.offset[el]; k < adj.offset[el + 1]; ++k) {
+    const std::uint32_t entry = adj.entries[k];
+    const Vec3 l = bond_branch(s, entry >> 1);
+    out[k - adj.offset[el]] = (entry & 1u) ? Vec3(-l) : l;
+  }
+}
+
 // ΔC in the crystal frame: the volumetric part, plus the cubic part for local_strain.
 Mat6 crystal_dC(const ManyBodyModel& m) {
   Mat6 dC = volumetric_dC(m.K_v);
@@ -97,11 +107,7 @@ void evaluate_manybody(System& s) {
   for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
     const auto el = static_cast<std::size_t>(ei);
     const std::uint32_t begin = adj.offset[el], end = adj.offset[el + 1];
-    for (std::uint32_t k = begin; k < end; ++k) {
-      const std::uint32_t entry = adj.entries[k];
-      const Vec3 l = bond_branch(s, entry >> 1);
-      M.x[k] = (entry & 1u) ? Vec3(-l) : l;
-    }
+    current_vectors(s, el, M.x.data() + begin);
     const std::size_t grain = M.dC.size() == 1 ? 0 : static_cast<std::size_t>(e.grain[el]);
     manybody_energy_forces(M.X_active.data() + begin, M.x.data() + begin, static_cast<int>(end - begin),
                            M.pre[el], M.omega[el], M.dC[grain], M.f.data() + begin);
@@ -128,11 +134,7 @@ double manybody_energy(const System& s) {
     const std::uint32_t begin = adj.offset[el], end = adj.offset[el + 1];
     x.resize(end - begin);
     f.resize(end - begin);
-    for (std::uint32_t k = begin; k < end; ++k) {
-      const std::uint32_t entry = adj.entries[k];
-      const Vec3 l = bond_branch(s, entry >> 1);
-      x[k - begin] = (entry & 1u) ? Vec3(-l) : l;
-    }
+    current_vectors(s, el, x.data());
     const std::size_t grain = M.dC.size() == 1 ? 0 : static_cast<std::size_t>(s.elements.grain[el]);
     energy += manybody_energy_forces(M.X_active.data() + begin, x.data(), static_cast<int>(end - begin), M.pre[el],
                                      M.omega[el], M.dC[grain], f.data());

@@ -40,6 +40,15 @@ struct Bonds {
   std::size_t size() const { return i.size(); }
 };
 
+// Totals of bond events over a run (MODEL.md §5).
+struct BondCounters {
+  std::uint64_t broken_tension = 0;
+  std::uint64_t broken_shear = 0;
+  std::uint64_t reformed = 0;
+  std::uint64_t failed_permanently = 0;
+  std::uint64_t created = 0;  // by rewiring, after assembly
+};
+
 // Per-element bond lists in compressed-row form: the bonds of element e are
 // entries[offset[e] .. offset[e+1]), each encoded as 2*bond + (1 if e is the bond's j end).
 struct BondAdjacency {

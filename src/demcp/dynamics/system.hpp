@@ -13,13 +13,6 @@
 
 namespace demcp {
 
-struct BondCounters {
-  std::uint64_t broken_tension = 0;
-  std::uint64_t broken_shear = 0;
-  std::uint64_t reformed = 0;
-  std::uint64_t failed_permanently = 0;
-  std::uint64_t created = 0;  // by rewiring, after assembly
-};
 
 // Measurements taken during the force evaluation, for the grips and the quasi-static check.
 struct StepMeasures {

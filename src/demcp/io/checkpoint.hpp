@@ -38,14 +38,6 @@ namespace demcp {
 
 inline constexpr std::uint32_t checkpoint_format_version = 1;
 
-// The bond event totals of the run (the five fields of dynamics' BondCounters).
-struct CheckpointCounters {
-  std::uint64_t broken_tension = 0;
-  std::uint64_t broken_shear = 0;
-  std::uint64_t reformed = 0;
-  std::uint64_t failed_permanently = 0;
-  std::uint64_t created = 0;
-};
 
 // What a restart needs, as plain data. Of `bonds`, the per-step outputs force_j, torque_i, torque_j
 // and failing are not stored (the next force evaluation recomputes them): read_checkpoint sizes them
@@ -57,7 +49,7 @@ struct CheckpointData {
   double dt = 0;
   double time = 0;
   std::uint64_t step = 0;
-  CheckpointCounters counters;
+  BondCounters counters;
   std::uint64_t config_hash = 0;
   std::uint64_t rng_state = 0;
   // The loading machine's state, laid out by the caller (grip and marker element lists, peak stress...):

@@ -137,8 +137,7 @@ CheckpointData capture(const System& s, const RunState& r, std::uint64_t config_
   d.dt = s.dt;
   d.time = s.time;
   d.step = s.step;
-  d.counters = {s.counters.broken_tension, s.counters.broken_shear, s.counters.reformed,
-                s.counters.failed_permanently, s.counters.created};
+  d.counters = s.counters;
   d.config_hash = config_hash;
   pack_run_state(r, s, d);
   return d;
@@ -196,8 +195,7 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   s.dt = d.dt;
   s.time = d.time;
   s.step = d.step;
-  s.counters = {d.counters.broken_tension, d.counters.broken_shear, d.counters.reformed,
-                d.counters.failed_permanently, d.counters.created};
+  s.counters = d.counters;
   RunState st;
   unpack_run_state(d, latest->string(), st, s);
   build_adjacency(s);
