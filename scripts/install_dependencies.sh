@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs the Debian packages demcp builds, tests and plots with (used by setup_and_run.sh and CI).
+set -euo pipefail
+sudo_cmd=""
+[ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo_cmd apt-get update -o DPkg::Lock::Timeout=600
+$sudo_cmd apt-get install -y -o DPkg::Lock::Timeout=600 --no-install-recommends \
+  build-essential cmake libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev \
+  libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy
