@@ -227,3 +227,55 @@ TEST(Cli, PaperCasesOneAndThreeFailAsThePaperFound) {
   EXPECT_NE(s1.find("\"fractured\": true"), std::string::npos);
   EXPECT_NE(s3.find("\"fractured\": true"), std::string::npos);
 }
+
+TEST(Cli, TimestepAboveTheCriticalStepIsRefusedUnlessForced) {
+  // The critical step of this specimen, from a one-step run; central differences are stable below it
+  // and grow without bound above it (THEORY.md §6, tested on a chain by Integrator.T7).
+  const fs::path d = scratch("timestep");
+  const Result probe = run("run" + small_run + " --max-steps 1 --out " + (d / "probe").string());
+  ASSERT_EQ(probe.code, 0) << probe.output;
+  const double critical = summary_number(read(d / "probe" / "summary.json"), "critical_dt_s");
+  ASSERT_GT(critical, 0);
+  auto dt = [](double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " --set dynamics.timestep=%.17g", v);
+    return std::string(buf);
+  };
+  const Result below = run("run" + small_run + " --max-steps 200" + dt(0.9 * critical) + " --out " + (d / "below").string());
+  EXPECT_EQ(below.code, 0) << below.output;
+  EXPECT_EQ(below.output.find("warning: dynamics.timestep"), std::string::npos) << below.output;
+  const Result refused = run("run" + small_run + " --max-steps 200" + dt(10 * critical) + " --out " + (d / "refused").string());
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("dynamics.timestep"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("dynamics.allow_unstable_timestep"), std::string::npos) << refused.output;
+  const Result forced = run("run" + small_run + " --max-steps 2000" + dt(10 * critical) +
+                            " --set dynamics.allow_unstable_timestep=true --out " + (d / "forced").string());
+  EXPECT_NE(forced.output.find("warning: dynamics.timestep"), std::string::npos) << forced.output;
+  // It blows up, and says so: either as a numerical failure (exit 3) or, when the exploding bonds all
+  // break before anything overflows, as elements flung out of the domain.
+  if (forced.code != 3) {
+    EXPECT_EQ(forced.code, 0) << forced.output;
+    EXPECT_GT(summary_number(read(d / "forced" / "summary.json"), "elements_escaped_max"), 0);
+    EXPECT_NE(forced.output.find("left the domain"), std::string::npos) << forced.output;
+  }
+}
+
+TEST(Cli, BrittleSpecimenSeparatesIntoPiecesAndTheRunSaysSo) {
+  // Without reformation every broken bond stays broken; run until the stress is down to 2 % of its
+  // peak: no intact path of bonds can join the grips any more, so the network is in >= 2 pieces.
+  const fs::path d = scratch("pieces");
+  const Result r = run("run" + small_run + " --set bonds.reform=false --set loading.fracture_drop=0.02 --out " +
+                       (d / "run").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string summary = read(d / "run" / "summary.json");
+  EXPECT_NE(summary.find("\"fractured\": true"), std::string::npos);
+  EXPECT_GE(summary_number(summary, "pieces"), 2);
+  const double separated = summary_number(summary, "separation_step");
+  EXPECT_GT(separated, 0);
+  EXPECT_LE(separated, summary_number(summary, "steps"));
+  EXPECT_LT(summary_number(summary, "largest_piece_elements"), summary_number(summary, "n_elements"));
+  const std::string warning = "the specimen separated into";
+  const auto at = r.output.find(warning);
+  ASSERT_NE(at, std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(warning, at + 1), std::string::npos) << "warned more than once: " << r.output;
+}

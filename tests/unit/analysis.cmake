@@ -2,3 +2,5 @@ demcp_add_test(test_local_strain SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test
   LIBS demcp_analysis)
 demcp_add_test(test_curve_metrics SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_curve_metrics.cpp
   LIBS demcp_analysis)
+demcp_add_test(test_integrity SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_integrity.cpp
+  LIBS demcp_analysis)

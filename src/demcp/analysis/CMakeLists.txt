@@ -1,1 +1,1 @@
-demcp_add_component(analysis SOURCES local_strain.cpp curve_metrics.cpp)
+demcp_add_component(analysis SOURCES local_strain.cpp curve_metrics.cpp integrity.cpp)

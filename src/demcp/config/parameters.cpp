@@ -205,7 +205,11 @@ const std::vector<ParamSpec>& parameter_table() {
        .min_exclusive = true,
        .doc = "Time step as a fraction of the critical step (THEORY.md §6)."},
       {.key = "dynamics.timestep", .type = real, .unit = "s", .default_value = "0", .min = 0,
-       .doc = "Fixed time step; 0 means safety_factor × the critical step."},
+       .doc = "Fixed time step; 0 means safety_factor × the critical step. A step above the "
+              "critical one is refused unless allow_unstable_timestep is set."},
+      {.key = "dynamics.allow_unstable_timestep", .type = boolean, .default_value = "false",
+       .doc = "Accept a dynamics.timestep above the critical step (a warning is printed); the run "
+              "will most likely blow up (exit 3)."},
       {.key = "dynamics.density_scaling", .type = boolean, .default_value = "false",
        .doc = "Scale each element's mass and inertia so its critical step equals target_timestep "
               "(quasi-static runs only, THEORY.md §6)."},
@@ -244,6 +248,16 @@ const std::vector<ParamSpec>& parameter_table() {
        .doc = "Time steps between progress lines on the terminal (--quiet silences them)."},
       {.key = "output.reference_curve", .type = string, .default_value = "",
        .doc = "Stress–strain CSV drawn with the result on stress_strain.png; empty: none."},
+
+      {.key = "checks.quasi_static_limit", .type = real, .default_value = "0.05", .min = 0,
+       .min_exclusive = true,
+       .doc = "Warn (once, on stderr and in summary.json) when the unbalanced-force ratio of a record "
+              "after the start-up ramp exceeds this: inertia then carries that fraction of the bond "
+              "forces and the curve depends on the loading rate (MODEL.md §6)."},
+      {.key = "checks.escape_margin", .type = real, .default_value = "0.5", .min = 0,
+       .min_exclusive = true,
+       .doc = "Warn when a free element is farther than this fraction of the specimen's largest "
+              "initial extent outside its initial bounding box, or its position is not finite."},
 
       {.key = "checkpoint.every", .type = integer, .default_value = "0", .min = 0,
        .doc = "Time steps between restart files in checkpoint/; 0 writes one only at the end."},

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <fmt/format.h>
+
 #include "demcp/backend/cpu.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/crystal/grains.hpp"
@@ -273,8 +275,11 @@ Assembly build_assembly(const Config& c) {
     a.critical_dt = critical_timestep(s);
     s.dt = target;
   } else {
-    c.require(dt_user <= a.critical_dt, "dynamics.timestep",
-              "is above the critical time step " + std::to_string(a.critical_dt) + " s; the run would blow up");
+    a.timestep_above_critical = dt_user > a.critical_dt;
+    c.require(!a.timestep_above_critical || c.get_bool("dynamics.allow_unstable_timestep"), "dynamics.timestep",
+              fmt::format("{:g} s is above the critical time step {:g} s; the run would blow up (set "
+                          "dynamics.allow_unstable_timestep: true to run it anyway)",
+                          dt_user, a.critical_dt));
     s.dt = dt_user > 0 ? dt_user : safety * a.critical_dt;
   }
   for (std::size_t k = 0; k < e.size(); ++k) e.x_ref[k] = e.x[k];

@@ -12,6 +12,7 @@ struct Assembly {
   SpecimenGeometry geometry;
   int floaters_removed = 0;
   double critical_dt = 0;
+  bool timestep_above_critical = false;  // a fixed dynamics.timestep forced past the critical step
 };
 
 // The laws and their parameters from the configuration (no geometry).

@@ -25,6 +25,7 @@
 #include "demcp/simulation/assembly.hpp"
 #include "demcp/simulation/fields.hpp"
 #include "demcp/simulation/frames.hpp"
+#include "demcp/simulation/run_checks.hpp"
 #include "demcp/util/error.hpp"
 
 namespace demcp {
@@ -129,7 +130,7 @@ void unpack_run_state(const CheckpointData& d, const std::string& path, RunState
   }
 }
 
-CheckpointData capture(const System& s, const RunState& r, std::uint64_t config_hash) {
+CheckpointData capture(const System& s, const RunState& r, const RunChecks& checks, std::uint64_t config_hash) {
   CheckpointData d;
   d.elements = s.elements;
   d.bonds = s.bonds;
@@ -140,10 +141,18 @@ CheckpointData capture(const System& s, const RunState& r, std::uint64_t config_
   d.counters = s.counters;
   d.config_hash = config_hash;
   pack_run_state(r, s, d);
+  d.run_state_json = checks.save();
   return d;
 }
 
-RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunState& st, bool resumed);
+RunChecks make_checks(const Config& c, const System& s, const RunState& st) {
+  return RunChecks(s, {.quasi_static_limit = c.get_real("checks.quasi_static_limit"),
+                       .escape_margin = c.get_real("checks.escape_margin"),
+                       .quasi_static_from = st.rig.ramp_time});
+}
+
+RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunState& st, RunChecks& checks,
+                    bool resumed);
 
 }  // namespace
 
@@ -171,7 +180,11 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
         std::ceil(3.0 * (max_strain * st.rig.grip_gap0 / (2.0 * st.rig.velocity) + 0.5 * ramp) / s.dt));
   fs::create_directories(opt.out_dir);
   write_file_atomically(opt.out_dir / "config.yaml", to_yaml(config));
-  return run_loop(config, opt, s, st, false);
+  if (a.timestep_above_critical)
+    std::cerr << "demcp: warning: dynamics.timestep " << s.dt << " s is above the critical time step "
+              << st.critical_dt << " s (allowed by dynamics.allow_unstable_timestep); expect a blow-up\n";
+  RunChecks checks = make_checks(config, s, st);
+  return run_loop(config, opt, s, st, checks, false);
 }
 
 RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
@@ -201,12 +214,15 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   build_adjacency(s);
   RunOptions o = opt;
   o.out_dir = dir;
-  return run_loop(config, o, s, st, true);
+  RunChecks checks = make_checks(config, s, st);
+  checks.restore(d.run_state_json, "checkpoint '" + latest->string() + "'");
+  return run_loop(config, o, s, st, checks, true);
 }
 
 namespace {
 
-RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunState& st, bool resumed) {
+RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunState& st, RunChecks& checks,
+                    bool resumed) {
   const auto t_start = std::chrono::steady_clock::now();
   std::ostream& log = std::cout;
   const TensileRig& rig = st.rig;
@@ -280,12 +296,13 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
                           ke, ratio, static_cast<double>(c.broken_tension), static_cast<double>(c.broken_shear),
                           static_cast<double>(c.failed_permanently), static_cast<double>(c.created)};
     csv.row(row);
+    checks.at_record(s, ratio, std::cerr);
     strains.push_back(r.strain);
     stresses.push_back(r.stress);
     peak = std::max(peak, r.stress);
     return r;
   };
-  auto checkpoint = [&]() { checkpoints.write(s.step, capture(s, st, hash)); };
+  auto checkpoint = [&]() { checkpoints.write(s.step, capture(s, st, checks, hash)); };
 
   ProgressLine progress(static_cast<double>(s.elements.size()) * static_cast<double>(max_steps),
                         stdout_is_terminal(), opt.quiet, log);
@@ -321,6 +338,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
                       {{"strain", strain_buf},
                        {"stress", buf},
                        {"broken", std::to_string(s.counters.broken_tension + s.counters.broken_shear)}});
+      if (opt.on_progress) opt.on_progress(s.step);
     }
   }
   progress.finish();
@@ -356,6 +374,8 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   j["gauge_area_m2"] = rig.area;
   j["floaters_removed"] = st.floaters_removed;
   j["critical_dt_s"] = st.critical_dt;
+  j["timestep_above_critical"] = s.dt > st.critical_dt;
+  checks.add_to_summary(j);
   write_json_atomically(opt.out_dir / "summary.json", j);
 
   if (config.get_bool("output.plot")) {

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "demcp/config/config.hpp"
@@ -17,6 +18,9 @@ struct RunOptions {
   std::string config_source;   // the config file, or "built-in default"
   bool resume = false;         // continue the run in out_dir from its latest checkpoint
   std::int64_t checkpoint_every = -1;  // from the command line; -1 = the config's checkpoint.every
+  // Called with the step number at every progress point (output.progress_every), after that step's
+  // outputs are written: lets a caller watch a run (the soak test samples memory here).
+  std::function<void(std::uint64_t)> on_progress;
 };
 
 struct RunOutcome {

@@ -1,0 +1,1 @@
+demcp_add_test(test_run_checks SOURCES ${CMAKE_CURRENT_LIST_DIR}/simulation/test_run_checks.cpp LIBS demcp_simulation)
