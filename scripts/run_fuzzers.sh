@@ -1,18 +1,22 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Runs each libFuzzer target of tests/fuzz for SECONDS on the seed corpus of tests/fuzz/corpus.
-# BUILD_DIR is a build configured with -DDEMCP_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++; the targets are
-# built here if needed. New inputs go to BUILD_DIR/fuzz/corpus/<target>, crash reproducers to
-# BUILD_DIR/fuzz/artifacts/<target>/. Exit status 1 if any target found a problem.
+# BUILD_DIR is a build configured with -DDEMCP_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++, or a new folder
+# that is configured so here (fuzz targets only); the targets are built here if needed. New inputs go
+# to BUILD_DIR/fuzz/corpus/<target>, crash reproducers to BUILD_DIR/fuzz/artifacts/<target>/. Exit status 1 if any target found a problem.
 set -euo pipefail
 
 if [[ $# -ne 2 ]]; then
   echo "usage: $0 BUILD_DIR SECONDS" >&2
   exit 2
 fi
+source_dir=$(realpath "$(dirname "$0")/..")
+if [[ ! -f "$1/CMakeCache.txt" ]]; then
+  cmake -S "$source_dir" -B "$1" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DDEMCP_FUZZ=ON \
+    -DDEMCP_TESTS=OFF -DDEMCP_BENCH=OFF
+fi
 build=$(realpath "$1")
 seconds=$2
-source_dir=$(realpath "$(dirname "$0")/..")
 seeds=$source_dir/tests/fuzz/corpus
 
 cmake --build "$build" -j1 --target fuzz_checkpoint fuzz_config make_checkpoint_seed

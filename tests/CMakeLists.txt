@@ -1,17 +1,21 @@
 include(GoogleTest)
-# demcp_add_test(NAME SOURCES a.cpp ... LIBS demcp_x ... [LABELS l ...]): one GoogleTest executable per
-# law or concern. Labels (ctest -L/-LE): unit (the default), cli, physics, long (minutes in Release;
-# left out under sanitizers), soak.
+# demcp_add_test(NAME SOURCES a.cpp ... LIBS demcp_x ... [LABEL l]): one GoogleTest executable per law
+# or concern. Its CTest label (ctest -L/-LE): unit (the default), cli, physics, long (physics that
+# takes minutes in Release: not built with -DDEMCP_LONG_TESTS=OFF, as the sanitizer builds do), soak.
+option(DEMCP_LONG_TESTS "Build the tests labelled long" ON)
 function(demcp_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
-  if(NOT T_LABELS)
-    set(T_LABELS unit)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_LABEL)
+    set(T_LABEL unit)
+  endif()
+  if(T_LABEL STREQUAL "long" AND NOT DEMCP_LONG_TESTS)
+    return()
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   demcp_target_options(${name})
   target_compile_definitions(${name} PRIVATE DEMCP_TEST_BINARY="$<TARGET_FILE:demcp>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}"
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${T_LABEL}
     ENVIRONMENT "DEMCP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 # Each area keeps its own list of tests in tests/<kind>/<area>.cmake.

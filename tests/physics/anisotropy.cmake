@@ -1,2 +1,2 @@
 demcp_add_test(test_anisotropy SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_anisotropy.cpp LIBS demcp_simulation
-  LABELS physics long)
+  LABEL long)

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Builds demcp under sanitizers, each in its own build folder, and runs the tests there; any report
+# stops the test that made it and fails the script. Left out everywhere: the tests labelled `long`
+# (dog-bone vs probe, anisotropy: minutes in Release; not even built), `soak`, and
+# Cli.PaperCasesOneAndThreeFailAsThePaperFound (two full dog-bone runs).
+#   address: AddressSanitizer + UndefinedBehaviorSanitizer (GCC) in build-asan/: every other test
+#            (unit, cli: determinism on 1 and 2 threads, resume, SIGKILL, bad input; short physics).
+#   thread:  ThreadSanitizer (clang, LLVM's libomp with its Archer tool) in build-tsan/: the tests
+#            that run code on several threads (below).
+# Usage: scripts/test_sanitizers.sh [address|thread]... (default: both)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+kinds=("$@")
+[ ${#kinds[@]} -eq 0 ] && kinds=(address thread)
+jobs=$(nproc)
+# -O2 (Eigen is slow without inlining), line tables only (-g1: readable stacks, a quicker build),
+# assertions on (no NDEBUG).
+common=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O2 -g1" -DDEMCP_BENCH=OFF -DDEMCP_LONG_TESTS=OFF)
+skip=(-E '^Cli\.PaperCases')
+
+for kind in "${kinds[@]}"; do
+  case "$kind" in
+    address)
+      cmake -S . -B build-asan "${common[@]}" -DDEMCP_SANITIZE=address,undefined
+      cmake --build build-asan -j"$jobs"
+      ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1 \
+      UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+        ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE soak "${skip[@]}"
+      ;;
+    thread)
+      # GCC's libgomp is not built with ThreadSanitizer, which then reports its barriers and reductions
+      # as races (two false reports on a race-free parallel loop here). LLVM's libomp announces its
+      # synchronisation to TSan through the OMPT tool Archer (libarcher, package libomp-dev), so the
+      # OpenMP code is checked as it runs in production, threads and all.
+      archer=$(find /usr/lib/llvm-*/lib -name libarcher.so 2>/dev/null | sort -V | tail -n 1)
+      if [ -z "$archer" ]; then
+        echo "test_sanitizers.sh: libarcher.so not found (apt-get install libomp-dev)" >&2
+        exit 1
+      fi
+      # Only code that runs on several threads can race. The step's loops go parallel above 4 096
+      # items, which the cli tests reach (6 000-element runs on 1 and 2 threads, VTU fields) and the
+      # many-body pipeline's thread test; grain assignment is always parallel (test_grains). The
+      # other unit tests run serial code only, so they are not built here (ctest leaves out what is
+      # not built when it filters by label).
+      cmake -S . -B build-tsan "${common[@]}" -DCMAKE_CXX_COMPILER=clang++ -DDEMCP_SANITIZE=thread
+      cmake --build build-tsan -j"$jobs" --target demcp test_cli test_manybody_pipeline test_grains
+      OMP_TOOL_LIBRARIES="$archer" \
+      TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1 second_deadlock_stack=1" \
+        ctest --test-dir build-tsan --output-on-failure -j"$jobs" -L 'unit|cli|physics' "${skip[@]}"
+      ;;
+    *)
+      echo "usage: $0 [address|thread]..." >&2
+      exit 2
+      ;;
+  esac
+done
