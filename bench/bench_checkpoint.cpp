@@ -10,9 +10,9 @@
 #include <filesystem>
 
 #include "demcp/dynamics/step.hpp"
-#include "demcp/io/checkpoint.hpp"
 #include "demcp/loading/tensile.hpp"
 #include "demcp/simulation/assembly.hpp"
+#include "demcp/simulation/tensile_run.hpp"
 
 namespace demcp {
 namespace {
@@ -50,17 +50,7 @@ void BM_DefaultDogboneCheckpoint(benchmark::State& state) {
   const System& s = default_run().system;
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() / ("demcp_bench_checkpoint_" + std::to_string(getpid()) + ".bin");
-  for (auto _ : state) {
-    CheckpointData d;
-    d.elements = s.elements;
-    d.bonds = s.bonds;
-    d.cell = s.cell;
-    d.dt = s.dt;
-    d.time = s.time;
-    d.step = s.step;
-    d.counters = s.counters;
-    write_checkpoint(path, d);
-  }
+  for (auto _ : state) write_checkpoint(path, checkpoint_of(s));
   const double bytes = static_cast<double>(std::filesystem::file_size(path));
   std::filesystem::remove(path);
   state.counters["file_bytes"] = bytes;

@@ -131,14 +131,7 @@ void unpack_run_state(const CheckpointData& d, const std::string& path, RunState
 }
 
 CheckpointData capture(const System& s, const RunState& r, const RunChecks& checks, std::uint64_t config_hash) {
-  CheckpointData d;
-  d.elements = s.elements;
-  d.bonds = s.bonds;
-  d.cell = s.cell;
-  d.dt = s.dt;
-  d.time = s.time;
-  d.step = s.step;
-  d.counters = s.counters;
+  CheckpointData d = checkpoint_of(s);
   d.config_hash = config_hash;
   pack_run_state(r, s, d);
   d.run_state_json = checks.save();
@@ -155,6 +148,18 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
                     bool resumed);
 
 }  // namespace
+
+CheckpointData checkpoint_of(const System& s) {
+  CheckpointData d;
+  d.elements = s.elements;
+  d.bonds = s.bonds;
+  d.cell = s.cell;
+  d.dt = s.dt;
+  d.time = s.time;
+  d.step = s.step;
+  d.counters = s.counters;
+  return d;
+}
 
 RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);

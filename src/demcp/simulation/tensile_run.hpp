@@ -7,6 +7,8 @@
 #include <string>
 
 #include "demcp/config/config.hpp"
+#include "demcp/dynamics/system.hpp"
+#include "demcp/io/checkpoint.hpp"
 
 namespace demcp {
 
@@ -39,6 +41,10 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& options);
 // are dropped first, so none is duplicated or missing). The result is bit-identical to a run that
 // was never interrupted.
 RunOutcome resume_tensile_test(const std::filesystem::path& dir, const RunOptions& options);
+
+// The System's elements, bonds, cell, clock and counters as checkpoint data: all of a checkpoint but
+// the run's own state (grips, run checks) that run_tensile_test adds.
+CheckpointData checkpoint_of(const System& s);
 
 // Where a run goes when --out is not given: results/<name>/, or results/<name>-2/, -3/... when taken.
 std::filesystem::path default_output_dir(const std::string& name);
