@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Builds demcp under sanitizers, each in its own build folder, and runs the tests there; any report
-# stops the test that made it and fails the script. Left out everywhere: the tests labelled `long`
-# (dog-bone vs probe, anisotropy: minutes in Release; not even built), `soak`, and
-# Cli.PaperCasesOneAndThreeFailAsThePaperFound (two full dog-bone runs).
-#   address: AddressSanitizer + UndefinedBehaviorSanitizer (GCC) in build-asan/: every other test
-#            (unit, cli: determinism on 1 and 2 threads, resume, SIGKILL, bad input; short physics).
+# Builds demcp under sanitizers, each in its own build folder, and runs the unit and cli tests there
+# (cli: determinism on 1 and 2 threads, resume, SIGKILL, bad input); any report stops the test that
+# made it and fails the script. Left out: the physics tests (labels physics and long: minutes each
+# under ASan, e.g. LatticeElastic.T1 420 s against 6 s in Release; long ones not even built), soak,
+# and Cli.PaperCasesOneAndThreeFailAsThePaperFound (two full dog-bone runs).
+#   address: AddressSanitizer + UndefinedBehaviorSanitizer (GCC) in build-asan/.
 #   thread:  ThreadSanitizer (clang, LLVM's libomp with its Archer tool) in build-tsan/: the tests
 #            that run code on several threads (below).
 # Usage: scripts/test_sanitizers.sh [address|thread]... (default: both)
@@ -25,7 +25,7 @@ for kind in "${kinds[@]}"; do
       cmake --build build-asan -j"$jobs"
       ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1 \
       UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-        ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE soak "${skip[@]}"
+        ctest --test-dir build-asan --output-on-failure -j"$jobs" -L 'unit|cli' "${skip[@]}"
       ;;
     thread)
       # GCC's libgomp is not built with ThreadSanitizer, which then reports its barriers and reductions
@@ -38,15 +38,18 @@ for kind in "${kinds[@]}"; do
         exit 1
       fi
       # Only code that runs on several threads can race. The step's loops go parallel above 4 096
-      # items, which the cli tests reach (6 000-element runs on 1 and 2 threads, VTU fields) and the
-      # many-body pipeline's thread test; grain assignment is always parallel (test_grains). The
-      # other unit tests run serial code only, so they are not built here (ctest leaves out what is
-      # not built when it filters by label).
+      # items, which the cli tests reach (6 000-element runs on 1 and 2 threads, VTU fields) and,
+      # for the many-body stage, ManyBodyPipeline.OneAndTwoThreadsGiveTheSameBits (5 324 elements);
+      # grain assignment is always parallel (test_grains). The other unit tests run serial code
+      # only, so they are not built here (ctest leaves out what is not built when it filters by label).
       cmake -S . -B build-tsan "${common[@]}" -DCMAKE_CXX_COMPILER=clang++ -DDEMCP_SANITIZE=thread
       cmake --build build-tsan -j"$jobs" --target demcp test_cli test_manybody_pipeline test_grains
       OMP_TOOL_LIBRARIES="$archer" \
       TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1 second_deadlock_stack=1" \
-        ctest --test-dir build-tsan --output-on-failure -j"$jobs" -L 'unit|cli|physics' "${skip[@]}"
+        ctest --test-dir build-tsan --output-on-failure -j"$jobs" -L 'unit|cli' "${skip[@]}"
+      OMP_TOOL_LIBRARIES="$archer" \
+      TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1 second_deadlock_stack=1" \
+        ctest --test-dir build-tsan --output-on-failure -R '^ManyBodyPipeline\.OneAndTwoThreadsGiveTheSameBits$'
       ;;
     *)
       echo "usage: $0 [address|thread]..." >&2
