@@ -23,6 +23,10 @@ void refresh_manybody(System& s);
 void evaluate_manybody(System& s);
 // Many-body energy Σ_i E_i (J) at the current positions; refresh_manybody must be current.
 double manybody_energy(const System& s);
+// Adds each element's share of the many-body term's translational stiffness (manybody_stiffness_bound
+// over every element's term) to k_tr, sized to the elements; refresh_manybody must be current.
+// Nothing when manybody.type is none. For the time-step estimates, not the step.
+void add_manybody_stiffness(const System& s, std::vector<double>& k_tr);
 // Stage: per element, add the outputs of its bonds in bond-id order; measure grip reactions.
 void gather_forces(System& s);
 // Stage (contact on): refresh the contact list if stale and evaluate each contact's force.

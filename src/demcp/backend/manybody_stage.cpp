@@ -122,6 +122,30 @@ void evaluate_manybody(System& s) {
   }
 }
 
+void add_manybody_stiffness(const System& s, std::vector<double>& k_tr) {
+  if (!manybody_on(s)) return;
+  if (s.manybody.stale || !reference_current(s))
+    throw std::logic_error("add_manybody_stiffness: call refresh_manybody after the bonds changed");
+  const ManyBodyData& M = s.manybody;
+  const BondAdjacency& adj = s.adjacency;
+  const Bonds& B = s.bonds;
+  std::vector<double> lambda(M.dC.size());
+  for (std::size_t g = 0; g < M.dC.size(); ++g) lambda[g] = strain_eigenvalue_bound(M.dC[g]);
+  std::vector<double> k_nb;
+  for (std::size_t el = 0; el < s.elements.size(); ++el) {
+    const std::uint32_t begin = adj.offset[el], end = adj.offset[el + 1];
+    k_nb.resize(end - begin);
+    const std::size_t grain = M.dC.size() == 1 ? 0 : static_cast<std::size_t>(s.elements.grain[el]);
+    k_tr[el] += manybody_stiffness_bound(M.X_active.data() + begin, static_cast<int>(end - begin), M.pre[el],
+                                         M.omega[el], lambda[grain], k_nb.data());
+    for (std::uint32_t k = begin; k < end; ++k) {
+      const std::uint32_t entry = adj.entries[k];
+      const std::uint32_t b = entry >> 1;
+      k_tr[(entry & 1u) ? B.i[b] : B.j[b]] += k_nb[k - begin];
+    }
+  }
+}
+
 double manybody_energy(const System& s) {
   if (!manybody_on(s)) return 0.0;
   if (s.manybody.stale || !reference_current(s))

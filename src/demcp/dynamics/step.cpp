@@ -53,10 +53,12 @@ double critical_timestep(const System& s) {
       k_rot[el] += (ks * arm * arm + k_bend) * t2 + k_twist * n2;
     }
   }
+  std::vector<double> k_manybody(e.size(), 0.0);
+  cpu::add_manybody_stiffness(s, k_manybody);
   double dt = INFINITY;
   for (std::size_t el = 0; el < e.size(); ++el) {
     if (e.motion[el] != Motion::free) continue;
-    const double kt = k_tr[el].maxCoeff(), kr = k_rot[el].maxCoeff();
+    const double kt = k_tr[el].maxCoeff() + k_manybody[el], kr = k_rot[el].maxCoeff();
     if (kt > 0) dt = std::min(dt, std::sqrt(1.0 / (e.inv_mass[el] * kt)));
     if (kr > 0) dt = std::min(dt, std::sqrt(1.0 / (e.inv_inertia[el] * kr)));
   }

@@ -11,7 +11,8 @@ void evaluate_forces(System& s, bool measure);
 void step(System& s, bool measure);
 
 // Critical time step estimate from per-element stiffness sums (THEORY.md §6):
-// √2 · min_i min(√(m_i/K_tr,i), √(I_i/K_rot,i)), exact for FCC bonded spheres (T8).
+// √2 · min_i min(√(m_i/K_tr,i), √(I_i/K_rot,i)), exact for FCC bonded spheres (T8). K_tr includes
+// the many-body term's bound (cpu::add_manybody_stiffness), so refresh_manybody must be current.
 double critical_timestep(const System& s);
 
 }  // namespace demcp

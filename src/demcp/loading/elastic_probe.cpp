@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "demcp/backend/cpu.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/bonds/parallel_bond.hpp"
 #include "demcp/dynamics/step.hpp"
@@ -59,6 +60,7 @@ void scale_inertia_to_timestep(System& s, double dt, double safety) {
       k_rot[el] += ks * arm * arm + mf * std::max(B.kn[b] * sec.inertia, B.ks[b] * sec.polar);
     }
   }
+  cpu::add_manybody_stiffness(s, k_tr);
   const double step = dt / safety;
   for (std::size_t el = 0; el < e.size(); ++el) {
     // Δt_c = √2 √(m/K) >= step  <=>  m >= K step² / 2

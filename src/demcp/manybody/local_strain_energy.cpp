@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "demcp/manybody/local_strain_energy.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
 #include "demcp/analysis/local_strain.hpp"
 #include "demcp/manybody/voigt.hpp"
 
@@ -32,6 +35,34 @@ double manybody_energy_forces(const Vec3* X, const Vec3* x, int count,
   const Mat3 G = omega * F * stress_from_voigt(s) * pre.V_inv;
   for (int j = 0; j < count; ++j) f_neighbours[j].noalias() = -G * X[j];
   return 0.5 * omega * e.dot(s);
+}
+
+double strain_eigenvalue_bound(const Mat6& dC) {
+  Mat6 mandel = 0.5 * (dC + dC.transpose());
+  mandel.topRightCorner<3, 3>() *= std::sqrt(2.0);
+  mandel.bottomLeftCorner<3, 3>() *= std::sqrt(2.0);
+  mandel.bottomRightCorner<3, 3>() *= 2.0;
+  return Eigen::SelfAdjointEigenSolver<Mat6>(mandel, Eigen::EigenvaluesOnly).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+double manybody_stiffness_bound(const Vec3* X, int count, const ManyBodyPrecompute& pre, double omega,
+                                double lambda, double* k_neighbours) {
+  if (!pre.valid) {
+    for (int j = 0; j < count; ++j) k_neighbours[j] = 0.0;
+    return 0.0;
+  }
+  Vec3 g_self = Vec3::Zero();
+  double sum = 0;
+  for (int j = 0; j < count; ++j) {
+    const Vec3 g = pre.V_inv * X[j];
+    g_self -= g;
+    k_neighbours[j] = g.norm();
+    sum += k_neighbours[j];
+  }
+  sum += g_self.norm();
+  const double half = 0.5 * omega * lambda * sum;
+  for (int j = 0; j < count; ++j) k_neighbours[j] *= half;
+  return half * g_self.norm();
 }
 
 Mat6 volumetric_dC(double K_v) {

@@ -28,6 +28,18 @@ double manybody_energy_forces(const Vec3* X, const Vec3* x, int count,
                               const ManyBodyPrecompute& pre, double omega, const Mat6& dC,
                               Vec3* f_neighbours);
 
+// Largest |eigenvalue| of ΔC as a map of symmetric strain tensors (its Mandel form W ΔC W,
+// W = diag(1, 1, 1, √2, √2, √2)): ½ E:ΔC:E <= ½ λ |E|². For cubic ΔC: max(|d11 + 2 d12|, |d11 − d12|, 2|d44|).
+double strain_eigenvalue_bound(const Mat6& dC);
+
+// Translational stiffness bound of one element's term at its reference (the time-step estimate's
+// share of it, THEORY.md §2.3 and §6): with g_j = V⁻¹ X_j, g_i = −Σ_j g_j, the 3×3 blocks of the
+// term's Hessian obey |H_ab| <= Ω λ |g_a| |g_b|, so its Gershgorin row sums are Ω λ |g_a| Σ_b |g_b|.
+// Writes half of each row sum (the convention of the pair sums, whose row sum is twice the diagonal)
+// into k_neighbours[j] and returns the element's own. Zero for an invalid precompute. No allocation.
+double manybody_stiffness_bound(const Vec3* X, int count, const ManyBodyPrecompute& pre, double omega,
+                                double lambda, double* k_neighbours);
+
 // ΔC = K_v I⊗I (THEORY.md §2.2–2.3): E_i = ½ K_v Ω_i (tr E)², the volumetric term exact under
 // affine strain on any packing. Its eigenvalues are 3K_v and 0 (five times), so it is positive
 // semi-definite for K_v ≥ 0 and cannot destabilise the pair model.

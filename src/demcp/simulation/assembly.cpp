@@ -262,6 +262,8 @@ Assembly build_assembly(const Config& c) {
   if (!periodic) a.floaters_removed = remove_floaters(s, 3);
   if (s.bonds.size() == 0)
     throw InputError("key 'bonds.gap_tolerance': no bonds were formed; increase it or check the packing");
+  for (std::size_t k = 0; k < e.size(); ++k) e.x_ref[k] = e.x[k];
+  cpu::refresh_manybody(s);  // reference vectors of the many-body term: the assembled geometry
   a.critical_dt = critical_timestep(s);
   const double dt_user = c.get_real("dynamics.timestep");
   const double safety = c.get_real("dynamics.safety_factor");
@@ -277,8 +279,6 @@ Assembly build_assembly(const Config& c) {
               "is above the critical time step " + std::to_string(a.critical_dt) + " s; the run would blow up");
     s.dt = dt_user > 0 ? dt_user : safety * a.critical_dt;
   }
-  for (std::size_t k = 0; k < e.size(); ++k) e.x_ref[k] = e.x[k];
-  cpu::refresh_manybody(s);  // reference vectors of the many-body term: the assembled geometry
   return a;
 }
 

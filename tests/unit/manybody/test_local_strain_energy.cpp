@@ -10,6 +10,8 @@
 #include <random>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
+
 #include "demcp/manybody/local_strain_energy.hpp"
 
 namespace demcp {
@@ -253,6 +255,58 @@ TEST(ManyBodyLocalStrain, DegenerateNeighbourhoodContributesNothing) {
   std::vector<Vec3> moved = plane;
   for (Vec3& v : moved) v += Vec3(0.0, 0.0, 0.01);
   expect_inert(plane, moved);
+}
+
+TEST(ManyBodyLocalStrain, StrainEigenvalueBoundOfCubicDeltaC) {
+  // THEORY.md §2.3: Cu's ΔC = (17.6, 46.0, 0) has eigenvalues 109.6 (volumetric) and −28.4 (tetragonal).
+  EXPECT_NEAR(strain_eigenvalue_bound(cubic(17.6, 46.0, 0.0)), 109.6, 1e-12);
+  EXPECT_NEAR(strain_eigenvalue_bound(cubic(1.0, 0.2, 3.0)), 6.0, 1e-12);  // shear: 2·C44
+  EXPECT_NEAR(strain_eigenvalue_bound(cubic(1.0, 3.0, 0.1)), 7.0, 1e-12);
+}
+
+TEST(ManyBodyLocalStrain, StiffnessBoundCoversTheHessianRows) {
+  // Hessian of the term at its reference by central differences of the forces, self element last.
+  const Neighbourhood nb = random_neighbourhood(5, 0.0);
+  const ManyBodyPrecompute pre = manybody_precompute(nb.X.data(), n_nb);
+  const Mat6 dC = cubic(17.6, 46.0, 3.0);
+  const int n = 3 * (n_nb + 1);
+  const auto forces = [&](const std::vector<Vec3>& x) {
+    std::array<Vec3, n_nb> f;
+    manybody_energy_forces(nb.X.data(), x.data(), n_nb, pre, omega, dC, f.data());
+    Eigen::VectorXd out(n);
+    Vec3 self = Vec3::Zero();
+    for (int j = 0; j < n_nb; ++j) {
+      out.segment<3>(3 * j) = f[j];
+      self -= f[j];
+    }
+    out.segment<3>(3 * n_nb) = self;
+    return out;
+  };
+  const double h = 1e-6;
+  Eigen::MatrixXd H(n, n);
+  for (int c = 0; c < n; ++c) {
+    std::vector<Vec3> plus = nb.X, minus = nb.X;
+    const int a = c / 3, axis = c % 3;
+    for (int j = 0; j < n_nb; ++j) {
+      // Moving neighbour a moves its vector; moving the element itself moves every vector back.
+      const double sign = a == n_nb ? -1.0 : (j == a ? 1.0 : 0.0);
+      plus[j][axis] += sign * h;
+      minus[j][axis] -= sign * h;
+    }
+    H.col(c) = -(forces(plus) - forces(minus)) / (2 * h);
+  }
+  std::array<double, n_nb> k_nb;
+  const double k_self =
+      manybody_stiffness_bound(nb.X.data(), n_nb, pre, omega, strain_eigenvalue_bound(dC), k_nb.data());
+  double largest_bound = 0;
+  for (int a = 0; a <= n_nb; ++a) {
+    const double k = a == n_nb ? k_self : k_nb[a];
+    largest_bound = std::max(largest_bound, 2 * k);
+    for (int r = 0; r < 3; ++r) EXPECT_LE(H.row(3 * a + r).cwiseAbs().sum(), 2 * k * (1 + 1e-6)) << "element " << a;
+  }
+  const double lambda_max = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (H + H.transpose())).eigenvalues().maxCoeff();
+  EXPECT_GT(lambda_max, 0.0);
+  EXPECT_LE(lambda_max, largest_bound * (1 + 1e-6));
 }
 
 }  // namespace

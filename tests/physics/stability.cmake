@@ -1,0 +1,1 @@
+demcp_add_test(test_stability SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_stability.cpp LIBS demcp_loading)
