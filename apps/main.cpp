@@ -123,6 +123,7 @@ int main(int argc, char** argv) {
   bench->add_option("--steps", bench_opts.steps, "Timed steps (default 200)")->check(CLI::PositiveNumber);
   bench->add_option("--threads", bench_opts.threads, "Threads (default: all cores)")->check(CLI::NonNegativeNumber);
   bench->add_flag("--json", bench_json_out, "Print the figures as JSON");
+  bench->add_flag("--manybody", bench_opts.manybody, "Add the local-strain many-body term (its cost against pair-only)");
 
   CommonArgs elastic_args;
   TargetArgs elastic_target;
@@ -131,6 +132,9 @@ int main(int argc, char** argv) {
   elastic->add_option("--out", elastic_args.out, "Output folder (default results/elastic/)");
   elastic->add_option("--set", elastic_args.sets, "Override a key");
   add_target_options(elastic, elastic_target);
+  bool check_stability_flag = false;
+  elastic->add_flag("--check-stability", check_stability_flag,
+                    "Also check stability: smallest eigenvalue of the mass-weighted Hessian and Born criterion");
 
   CommonArgs fit_args;
   TargetArgs fit_target;
@@ -138,7 +142,8 @@ int main(int argc, char** argv) {
   auto* fit = app.add_subcommand("fit", "Calibrate the bond stiffness distributions to cubic elastic constants");
   fit->add_option("--out", fit_args.out, "Output folder (default results/fit/)");
   fit->add_option("--set", fit_args.sets, "Override a key of the base configuration");
-  fit->add_option("--model", fit_model, "pair (manybody is not available yet)")->check(CLI::IsMember({"pair", "manybody"}));
+  fit->add_option("--model", fit_model, "pair: direction-dependent bonds only; manybody: plus the local-strain term")
+      ->check(CLI::IsMember({"pair", "manybody"}));
   add_target_options(fit, fit_target);
 
   CommonArgs map_args;
@@ -160,11 +165,15 @@ int main(int argc, char** argv) {
     if (*elastic) {
       const Config c = load(elastic_args);
       const fs::path out = command_output_dir(elastic_args, "elastic");
-      const ElasticReport r = elastic_report(c);
+      const ElasticReport r = elastic_report(c, check_stability_flag);
       write_file_atomically(out / "stiffness.json", stiffness_json(r));
       std::cout << "C11 " << r.crystal.C11 / 1e9 << " GPa, C12 " << r.crystal.C12 / 1e9 << " GPa, C44 "
                 << r.crystal.C44 / 1e9 << " GPa (crystal frame), Zener " << r.crystal.zener << ", K "
                 << r.iso.K / 1e9 << " GPa, G " << r.iso.G / 1e9 << " GPa; " << (out / "stiffness.json").string() << "\n";
+      if (r.stability)
+        std::cout << (stable(r) ? "STABLE" : "UNSTABLE") << ": Hessian eigenvalues " << r.stability->lambda_min
+                  << " to " << r.stability->lambda_max << " 1/s^2 (" << r.stability->iterations
+                  << " Lanczos steps), smallest eigenvalue of C " << r.born_min_eigenvalue / 1e9 << " GPa\n";
       if (const auto t = elastic_target.target())
         std::cout << "target C11 " << t->C11 / 1e9 << ", C12 " << t->C12 / 1e9 << ", C44 " << t->C44 / 1e9 << " GPa\n";
       return 0;
@@ -172,10 +181,8 @@ int main(int argc, char** argv) {
     if (*fit) {
       const auto t = fit_target.target();
       if (!t) throw InputError("fit: give --material ID or --C11, --C12 and --C44 (GPa)");
-      if (fit_model == "manybody")
-        throw InputError("fit --model manybody: the many-body term is not wired into the engine yet; use --model pair");
       const fs::path out = command_output_dir(fit_args, "fit");
-      const FitResult r = fit_pair_model(*t, load(fit_args));
+      const FitResult r = fit_model == "manybody" ? fit_manybody_model(*t, load(fit_args)) : fit_pair_model(*t, load(fit_args));
       write_file_atomically(out / "fit.json", fit_json(r));
       std::cout << "achieved C11 " << r.achieved.C11 / 1e9 << ", C12 " << r.achieved.C12 / 1e9 << ", C44 "
                 << r.achieved.C44 / 1e9 << " GPa; " << (r.reachable ? "reachable" : "NOT reachable: " + r.reason)

@@ -1,17 +1,26 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Fits the pair model (`demcp fit --model pair`) to every material of data/cubic_elastic_constants.csv
-# on the default probe cell and prints target vs achieved, relative errors and, for the unreachable
-# ones, the reason (about 20-30 minutes on one core). It runs the disabled test
-# Anisotropy.DISABLED_FitAllMaterials of tests/physics/test_anisotropy.cpp.
-# Usage: scripts/fit_all_materials.sh [BUILD_DIR]   (default: build; build the test_anisotropy target first)
+# Fits every material of data/cubic_elastic_constants.csv on the default probe cell and prints target
+# vs achieved, relative errors and, for the unreachable ones, the reason.
+#   pair:     `demcp fit --model pair`, all 39 materials (about 20-30 minutes on one core); runs the
+#             disabled test Anisotropy.DISABLED_FitAllMaterials of tests/physics/test_anisotropy.cpp.
+#   manybody: `demcp fit --model manybody`, every metal (about 30 s each on one core), with the stability
+#             check's lambda_min/lambda_max; runs ManyBodyFit.DISABLED_EveryMetalOfTheTableWithinTwoPercent
+#             of tests/physics/test_manybody_fit.cpp.
+# Usage: scripts/fit_all_materials.sh [pair|manybody] [BUILD_DIR]   (default: pair, build)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="${1:-$root/build}"
-bin="$build/tests/test_anisotropy"
+model="${1:-pair}"
+build="${2:-$root/build}"
+case "$model" in
+  pair) target=test_anisotropy; filter='Anisotropy.DISABLED_FitAllMaterials' ;;
+  manybody) target=test_manybody_fit; filter='ManyBodyFit.DISABLED_EveryMetalOfTheTableWithinTwoPercent' ;;
+  *) echo "fit_all_materials.sh: model must be pair or manybody, not '$model'" >&2; exit 2 ;;
+esac
+bin="$build/tests/$target"
 if [ ! -x "$bin" ]; then
-  echo "fit_all_materials.sh: $bin not found; build it with: cmake --build $build --target test_anisotropy" >&2
+  echo "fit_all_materials.sh: $bin not found; build it with: cmake --build $build --target $target" >&2
   exit 2
 fi
 DEMCP_DATA_DIR="$root/data" OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}" \
-  "$bin" --gtest_also_run_disabled_tests --gtest_filter='Anisotropy.DISABLED_FitAllMaterials'
+  "$bin" --gtest_also_run_disabled_tests --gtest_filter="$filter"

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include <signal.h>
@@ -226,4 +227,34 @@ TEST(Cli, PaperCasesOneAndThreeFailAsThePaperFound) {
   EXPECT_GT(summary_number(s3, "strain_at_ultimate"), summary_number(s1, "strain_at_ultimate"));
   EXPECT_NE(s1.find("\"fractured\": true"), std::string::npos);
   EXPECT_NE(s3.find("\"fractured\": true"), std::string::npos);
+}
+
+TEST(Cli, ManyBodyFitThenElasticReproducesTheTargetAndIsStable) {
+  // Al (HL): C12 = 61.3 > C44 = 28.5 GPa, out of any pair model's reach (THEORY.md §1.4).
+  const fs::path dir = scratch("mbfit");
+  const Result fit = run("fit --model manybody --material al --out " + (dir / "fit").string());
+  ASSERT_EQ(fit.code, 0) << fit.output;
+  const nlohmann::json j = nlohmann::json::parse(read(dir / "fit" / "fit.json"));
+  EXPECT_EQ(j["model"], "manybody");
+  EXPECT_TRUE(j["reachable"].get<bool>());
+  EXPECT_TRUE(j["stability"]["stable"].get<bool>());
+  // The parameters, as --set takes them, give the same crystal to `demcp elastic`.
+  std::string sets;
+  for (const auto& [key, value] : j["parameters"].items())
+    sets += " --set " + key + "=" + (value.is_string() ? value.get<std::string>() : value.dump());
+  const Result elastic = run("elastic --check-stability --out " + (dir / "elastic").string() + sets);
+  ASSERT_EQ(elastic.code, 0) << elastic.output;
+  EXPECT_NE(elastic.output.find("STABLE"), std::string::npos) << elastic.output;
+  const nlohmann::json c = nlohmann::json::parse(read(dir / "elastic" / "stiffness.json"));
+  EXPECT_NEAR(c["C11_Pa"].get<double>(), 108.2e9, 0.02 * 108.2e9);
+  EXPECT_NEAR(c["C12_Pa"].get<double>(), 61.3e9, 0.02 * 61.3e9);
+  EXPECT_NEAR(c["C44_Pa"].get<double>(), 28.5e9, 0.02 * 28.5e9);
+  EXPECT_TRUE(c["stable"].get<bool>());
+  EXPECT_GT(c["born_min_eigenvalue_Pa"].get<double>(), 0.0);
+}
+
+TEST(Cli, ManyBodyFitRefusesAnUnstableTarget) {
+  const Result r = run("fit --model manybody --C11 100 --C12 120 --C44 30 --out " + scratch("mbbad").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("not a stable cubic crystal"), std::string::npos) << r.output;
 }

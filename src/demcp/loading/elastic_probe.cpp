@@ -2,6 +2,7 @@
 #include "demcp/loading/elastic_probe.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "demcp/backend/cpu.hpp"
@@ -72,34 +73,51 @@ void scale_inertia_to_timestep(System& s, double dt, double safety) {
 }
 
 StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSettings& settings) {
+  // The 12 strained states are independent: small cells relax them in parallel, one per thread
+  // (each on its own copy, so the bits do not depend on the thread count); large cells run them in
+  // turn with every stage parallel inside.
+  struct State {
+    Vec6 affine, relaxed;
+    int steps;
+    double residual;
+  };
+  std::array<State, 12> states;
+  const bool parallel_states = reference.elements.size() <= 4096;
+#pragma omp parallel for schedule(dynamic) if (parallel_states)
+  for (int k = 0; k < 12; ++k) {
+    const int J = k / 2;
+    const double h = k % 2 == 0 ? settings.strain : -settings.strain;
+    System s = reference;
+    s.model.bond.rules.break_in_tension = s.model.bond.rules.break_in_shear = false;
+    for (Vec3& w : s.elements.omega) w.setZero();
+    for (Vec3& v : s.elements.v) v.setZero();
+    const Mat3 F = Mat3::Identity() + voigt_strain(J, h);
+    for (Vec3& p : s.elements.x) p = F * p;
+    s.cell.H = F * s.cell.H;
+    evaluate_forces(s, true);
+    states[k].affine = voigt_stress(love_weber_stress(s));
+    int steps = 0;
+    while (unbalanced_ratio(s) > settings.relax_tolerance && steps < settings.max_relax_steps) {
+      for (int n = 0; n < 49; ++n) step(s, false);
+      step(s, true);
+      steps += 50;
+    }
+    states[k].steps = steps;
+    states[k].residual = unbalanced_ratio(s);
+    states[k].relaxed = voigt_stress(love_weber_stress(s));
+  }
   StiffnessMeasurement out;
   out.max_relax_steps_used = 0;
   out.worst_residual = 0;
   Mat6 C, C0;
   for (int J = 0; J < 6; ++J) {
-    Vec6 relaxed[2], affine[2];
-    for (int sign = 0; sign < 2; ++sign) {
-      System s = reference;
-      s.model.bond.rules.break_in_tension = s.model.bond.rules.break_in_shear = false;
-      for (Vec3& w : s.elements.omega) w.setZero();
-      for (Vec3& v : s.elements.v) v.setZero();
-      const Mat3 F = Mat3::Identity() + voigt_strain(J, sign == 0 ? settings.strain : -settings.strain);
-      for (Vec3& p : s.elements.x) p = F * p;
-      s.cell.H = F * s.cell.H;
-      evaluate_forces(s, true);
-      affine[sign] = voigt_stress(love_weber_stress(s));
-      int steps = 0;
-      while (unbalanced_ratio(s) > settings.relax_tolerance && steps < settings.max_relax_steps) {
-        for (int k = 0; k < 49; ++k) step(s, false);
-        step(s, true);
-        steps += 50;
-      }
-      out.max_relax_steps_used = std::max(out.max_relax_steps_used, steps);
-      out.worst_residual = std::max(out.worst_residual, unbalanced_ratio(s));
-      relaxed[sign] = voigt_stress(love_weber_stress(s));
+    const State &plus = states[2 * J], &minus = states[2 * J + 1];
+    C.col(J) = (plus.relaxed - minus.relaxed) / (2.0 * settings.strain);
+    C0.col(J) = (plus.affine - minus.affine) / (2.0 * settings.strain);
+    for (const State* st : {&plus, &minus}) {
+      out.max_relax_steps_used = std::max(out.max_relax_steps_used, st->steps);
+      out.worst_residual = std::max(out.worst_residual, st->residual);
     }
-    C.col(J) = (relaxed[0] - relaxed[1]) / (2.0 * settings.strain);
-    C0.col(J) = (affine[0] - affine[1]) / (2.0 * settings.strain);
   }
   out.asymmetry = (C - C.transpose()).norm() / C.norm();
   out.C = 0.5 * (C + C.transpose());

@@ -38,11 +38,7 @@ double manybody_energy_forces(const Vec3* X, const Vec3* x, int count,
 }
 
 double strain_eigenvalue_bound(const Mat6& dC) {
-  Mat6 mandel = 0.5 * (dC + dC.transpose());
-  mandel.topRightCorner<3, 3>() *= std::sqrt(2.0);
-  mandel.bottomLeftCorner<3, 3>() *= std::sqrt(2.0);
-  mandel.bottomRightCorner<3, 3>() *= 2.0;
-  return Eigen::SelfAdjointEigenSolver<Mat6>(mandel, Eigen::EigenvaluesOnly).eigenvalues().cwiseAbs().maxCoeff();
+  return Eigen::SelfAdjointEigenSolver<Mat6>(mandel_form(dC), Eigen::EigenvaluesOnly).eigenvalues().cwiseAbs().maxCoeff();
 }
 
 double manybody_stiffness_bound(const Vec3* X, int count, const ManyBodyPrecompute& pre, double omega,

@@ -4,6 +4,8 @@
 // the stress vector S23, S13, S12. With this pair, S_ij = C_ijkl E_kl reads s = C e for the 6×6
 // Voigt stiffness C, and E:C:E = eᵀ C e. Rotating stiffnesses is crystal/'s job.
 #pragma once
+#include <cmath>
+
 #include "demcp/core/math.hpp"
 
 namespace demcp {
@@ -20,6 +22,16 @@ inline Mat3 stress_from_voigt(const Vec6& s) {
        s(5), s(1), s(3),
        s(4), s(3), s(2);
   return S;
+}
+
+// The Mandel form W C W, W = diag(1, 1, 1, √2, √2, √2), of a Voigt stiffness: its eigenvalues are those
+// of C as a map of symmetric strain tensors (Born stability: all positive).
+inline Mat6 mandel_form(const Mat6& C) {
+  Mat6 M = 0.5 * (C + C.transpose());
+  M.topRightCorner<3, 3>() *= std::sqrt(2.0);
+  M.bottomLeftCorner<3, 3>() *= std::sqrt(2.0);
+  M.bottomRightCorner<3, 3>() *= 2.0;
+  return M;
 }
 
 }  // namespace demcp

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "demcp/backend/cpu.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/neighbor/pair_search.hpp"
@@ -39,7 +40,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-BenchProblem make_bench_problem(std::size_t elements, std::uint64_t seed) {
+BenchProblem make_bench_problem(std::size_t elements, std::uint64_t seed, bool manybody) {
   // Box edge for `elements` spheres at the target porosity, plus r_max on each side that carving
   // removes, so the specimen (not the packing) holds about the requested count.
   const double a = kRadiusMin, b = kRadiusMax;
@@ -75,8 +76,15 @@ BenchProblem make_bench_problem(std::size_t elements, std::uint64_t seed) {
   s.model.damping.local = 0.7;
   create_bond_network(s);
   remove_floaters(s, 3);
-  s.dt = 0.5 * critical_timestep(s);
   e.x_ref = e.x;
+  if (manybody) {
+    s.model.manybody.type = ManyBodyType::local_strain;
+    s.model.manybody.dC11 = 17.6e9;
+    s.model.manybody.dC12 = 46.0e9;
+    s.model.manybody.dC44 = 0.0;
+  }
+  cpu::refresh_manybody(s);
+  s.dt = 0.5 * critical_timestep(s);
   p.rig = setup_tensile(s, geometry, kGripVelocity, 2.0 * b);
   evaluate_forces(s, false);
   return p;
@@ -92,7 +100,9 @@ std::size_t system_bytes(const System& s) {
          held(B.fn) + held(B.fs) + held(B.mt) + held(B.mb) + held(B.slip) + held(B.times_reformed) +
          held(B.state) + held(B.force_j) + held(B.torque_i) + held(B.torque_j) + held(B.failing) +
          held(s.adjacency.offset) + held(s.adjacency.entries) + held(s.events) + held(s.visit_stamp) +
-         held(s.element_stamp) + held(s.walk);
+         held(s.element_stamp) + held(s.walk) + held(s.manybody.X_ref) + held(s.manybody.X_active) +
+         held(s.manybody.x) + held(s.manybody.f) + held(s.manybody.slot) + held(s.manybody.pre) +
+         held(s.manybody.omega) + held(s.manybody.dC);
 }
 
 BenchResult run_bench(const BenchOptions& opts) {
@@ -103,7 +113,7 @@ BenchResult run_bench(const BenchOptions& opts) {
   const int threads = 1;
 #endif
   const auto t0 = std::chrono::steady_clock::now();
-  BenchProblem p = make_bench_problem(opts.elements, opts.seed);
+  BenchProblem p = make_bench_problem(opts.elements, opts.seed, opts.manybody);
   const double setup_s = seconds_since(t0);
 
   System& s = p.system;
@@ -124,6 +134,7 @@ BenchResult run_bench(const BenchOptions& opts) {
   r.particle_steps_per_s = static_cast<double>(r.elements) * opts.steps / std::max(wall_s, 1e-12);
   r.bytes_per_element = static_cast<double>(system_bytes(s)) / static_cast<double>(std::max<std::size_t>(r.elements, 1));
   r.setup_s = setup_s;
+  r.manybody = opts.manybody;
   return r;
 }
 
@@ -135,7 +146,8 @@ std::string bench_json(const BenchResult& r) {
                             {"threads", r.threads},
                             {"wall_s", r.wall_s},
                             {"bytes_per_element", r.bytes_per_element},
-                            {"setup_s", r.setup_s}};
+                            {"setup_s", r.setup_s},
+                            {"manybody", r.manybody}};
   return j.dump();
 }
 
@@ -143,7 +155,8 @@ std::string bench_text(const BenchResult& r) {
   std::ostringstream out;
   out << fmt::format("elements={} bonds={} bonds_per_element={:.3f}\n", r.elements, r.bonds,
                      static_cast<double>(r.bonds) / static_cast<double>(std::max<std::size_t>(r.elements, 1)));
-  out << fmt::format("steps={} threads={} setup_s={:.3f} wall_s={:.4f}\n", r.steps, r.threads, r.setup_s, r.wall_s);
+  out << fmt::format("steps={} threads={} manybody={} setup_s={:.3f} wall_s={:.4f}\n", r.steps, r.threads,
+                     r.manybody ? "local_strain" : "none", r.setup_s, r.wall_s);
   out << fmt::format("bytes_per_element={:.1f}\n", r.bytes_per_element);
   out << fmt::format("particle_steps_per_s={:.6g}", r.particle_steps_per_s);
   return out.str();

@@ -17,6 +17,7 @@ struct BenchOptions {
   int steps = 200;
   int threads = 0;  // 0 = all the OpenMP runtime offers
   std::uint64_t seed = 1;
+  bool manybody = false;  // add the local-strain term (Cu's ΔC): its cost relative to pair-only
 };
 
 struct BenchResult {
@@ -26,15 +27,17 @@ struct BenchResult {
   double particle_steps_per_s;  // elements × steps / wall_s
   double bytes_per_element;     // Σ capacity × element size over all System arrays, per element
   double setup_s;               // packing, carving, bonding, grips, first force evaluation (s)
+  bool manybody;
 };
 
 // The standard problem, ready to step: elements in Morton order, bonds made, grips moving, forces
-// evaluated once, dt = 0.5 × critical_timestep.
+// evaluated once, dt = 0.5 × critical_timestep. With manybody, the local-strain term is on with Cu's
+// ΔC of THEORY.md §2.3, (17.6, 46.0, 0) GPa (its cost does not depend on the values).
 struct BenchProblem {
   System system;
   TensileRig rig;
 };
-BenchProblem make_bench_problem(std::size_t elements, std::uint64_t seed);
+BenchProblem make_bench_problem(std::size_t elements, std::uint64_t seed, bool manybody = false);
 
 // Heap bytes held by the System's arrays (capacity × element size), bonds and scratch included.
 std::size_t system_bytes(const System& s);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "demcp/simulation/calibration.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include "demcp/crystal/orientation.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/io/json_summary.hpp"
+#include "demcp/manybody/voigt.hpp"
 #include "demcp/simulation/assembly.hpp"
 #include "demcp/util/error.hpp"
 
@@ -77,16 +79,22 @@ ElasticReport measure_elastic(const System& reference, const ProbeSettings& sett
   r.asymmetry = m.asymmetry;
   r.relax_steps = m.max_relax_steps_used;
   r.relax_residual = m.worst_residual;
+  r.born_min_eigenvalue =
+      Eigen::SelfAdjointEigenSolver<Mat6>(mandel_form(m.C), Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
   r.elements = reference.elements.size();
   r.bonds = reference.bonds.size();
   return r;
 }
 
-ElasticReport elastic_report(const Config& config) {
+ElasticReport elastic_report(const Config& config, bool with_stability) {
   const Config c = probe_config(config);
   const Assembly a = build_assembly(c);
-  return measure_elastic(a.system, probe_settings(c), c.get_real("dynamics.safety_factor"));
+  ElasticReport r = measure_elastic(a.system, probe_settings(c), c.get_real("dynamics.safety_factor"));
+  if (with_stability) r.stability = check_stability(a.system);
+  return r;
 }
+
+bool stable(const ElasticReport& r) { return r.born_min_eigenvalue > 0 && (!r.stability || r.stability->stable); }
 
 namespace {
 nlohmann::json matrix_json(const Mat6& C) {
@@ -100,6 +108,12 @@ nlohmann::json matrix_json(const Mat6& C) {
 }
 nlohmann::json constants_json(const CubicTarget& c) {
   return {{"C11_Pa", c.C11}, {"C12_Pa", c.C12}, {"C44_Pa", c.C44}};
+}
+nlohmann::json stability_json(const std::optional<StabilityReport>& r) {
+  if (!r) return nullptr;
+  return {{"lambda_min_per_s2", r->lambda_min}, {"lambda_max_per_s2", r->lambda_max},
+          {"residual_per_s2", r->residual_min}, {"lanczos_iterations", r->iterations},
+          {"dofs", r->dofs},                    {"stable", r->stable}};
 }
 }  // namespace
 
@@ -117,6 +131,9 @@ std::string stiffness_json(const ElasticReport& r) {
       {"C_unrelaxed_voigt_Pa", matrix_json(r.C_unrelaxed)},
       {"relax_steps", r.relax_steps},
       {"relax_residual", r.relax_residual},
+      {"born_min_eigenvalue_Pa", r.born_min_eigenvalue},
+      {"stability", stability_json(r.stability)},
+      {"stable", stable(r)},
       {"elements", r.elements},
       {"bonds", r.bonds},
   };
@@ -186,7 +203,7 @@ std::vector<MaterialEntry> material_table() {
     if (it == header.end()) throw InputError(fmt::format("{}: header has no column '{}'", path.string(), name));
     return static_cast<std::size_t>(it - header.begin());
   };
-  std::size_t id = 0, name = 0, c11 = 0, c12 = 0, c44 = 0;
+  std::size_t id = 0, name = 0, structure = 0, c11 = 0, c12 = 0, c44 = 0;
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -194,7 +211,7 @@ std::vector<MaterialEntry> material_table() {
     const std::vector<std::string> fields = split_csv_line(line);
     if (header.empty()) {
       header = fields;
-      id = column("id"), name = column("name"), c11 = column("C11_GPa"), c12 = column("C12_GPa"),
+      id = column("id"), name = column("name"), structure = column("structure"), c11 = column("C11_GPa"), c12 = column("C12_GPa"),
       c44 = column("C44_GPa");
       continue;
     }
@@ -209,9 +226,13 @@ std::vector<MaterialEntry> material_table() {
                                      fields[k]));
       return v * 1e9;
     };
-    table.push_back({fields[id], fields[name], {gpa(c11), gpa(c12), gpa(c44)}});
+    table.push_back({fields[id], fields[name], fields[structure], {gpa(c11), gpa(c12), gpa(c44)}});
   }
   return table;
+}
+
+bool is_metal(const MaterialEntry& m) {
+  return m.structure == "fcc" || m.structure == "bcc" || m.structure == "B2" || m.structure == "γ/γ′";
 }
 
 CubicTarget material_constants(const std::string& id) {
@@ -496,14 +517,14 @@ std::string unreachable_reason(const CubicTarget& t, const CubicTarget& a, const
   return out;
 }
 
+}  // namespace
+
 Config fit_cell_config(const Config& base) {
   Config c = probe_config(base);
   const Origin origin{"demcp fit", 0, 0};
   if (c.get_int("grains.count") != 1) c.set("grains.count", "1", origin);
   return c;
 }
-
-}  // namespace
 
 FitResult fit_pair_model(const CubicTarget& target, const Config& base, const FitOptions& options) {
   if (!(target.C11 > 0 && target.C44 > 0 && target.C11 > std::abs(target.C12)))
@@ -560,6 +581,7 @@ FitResult fit_pair_model(const CubicTarget& target, const Config& base, const Fi
     if (std::all_of(m.error.begin(), m.error.end(), [&](double e) { return std::abs(e) <= options.converged; }))
       break;
   }
+  result.settings = pair_model_settings(result.parameters);
   result.reachable = std::all_of(result.rel_error.begin(), result.rel_error.end(),
                                  [&](double e) { return std::abs(e) <= options.tolerance; });
   if (!result.reachable)
@@ -569,21 +591,27 @@ FitResult fit_pair_model(const CubicTarget& target, const Config& base, const Fi
 
 std::string fit_json(const FitResult& r) {
   nlohmann::json parameters = nlohmann::json::object();
-  for (const auto& [key, value] : pair_model_settings(r.parameters)) {
+  for (const auto& [key, value] : r.settings) {
     char* end = nullptr;
     const double number = std::strtod(value.c_str(), &end);
     const bool numeric = end != value.c_str() && *end == '\0' && key.find(".axes") == std::string::npos;
     parameters[key] = numeric ? nlohmann::json(number) : nlohmann::json(value);
   }
   nlohmann::json iterations = nlohmann::json::array();
-  for (const FitIteration& it : r.iterations)
-    iterations.push_back({{"aspect", it.parameters.normal.a_i / it.parameters.normal.a_j},
-                          {"stiffness_ratio", it.parameters.stiffness_ratio},
-                          {"modulus_Pa", it.parameters.modulus},
-                          {"affine", constants_json(it.affine)},
-                          {"measured", constants_json(it.measured)}});
+  for (const FitIteration& it : r.iterations) {
+    nlohmann::json row = {{"modulus_Pa", it.parameters.modulus}, {"measured", constants_json(it.measured)}};
+    if (r.model == "manybody") {
+      row["delta"] = constants_json(it.delta);
+    } else {
+      row["aspect"] = it.parameters.normal.a_i / it.parameters.normal.a_j;
+      row["stiffness_ratio"] = it.parameters.stiffness_ratio;
+      row["affine"] = constants_json(it.affine);
+    }
+    iterations.push_back(row);
+  }
   const nlohmann::json j = {
-      {"model", "pair"},
+      {"model", r.model},
+      {"stability", stability_json(r.stability)},
       {"target", constants_json(r.target)},
       {"achieved", constants_json(r.achieved)},
       {"rel_error", {{"C11", r.rel_error[0]}, {"C12", r.rel_error[1]}, {"C44", r.rel_error[2]}}},

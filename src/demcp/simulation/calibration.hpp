@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "demcp/crystal/direction_stiffness.hpp"
 #include "demcp/dynamics/system.hpp"
 #include "demcp/loading/elastic_probe.hpp"
+#include "demcp/loading/stability.hpp"
 
 namespace demcp {
 
@@ -28,6 +30,8 @@ struct ElasticReport {
   double asymmetry;  // ||C - C^T|| / ||C|| before symmetrisation
   int relax_steps;   // most relaxation steps over the 12 strained states
   double relax_residual;  // largest final unbalanced-force ratio
+  double born_min_eigenvalue;  // smallest eigenvalue of C_sample's Mandel form (Pa): > 0 is Born-stable
+  std::optional<StabilityReport> stability;  // the Hessian check of the cell, when asked for
   std::size_t elements, bonds;
 };
 
@@ -48,11 +52,17 @@ void equalise_local_timesteps(System& s, double safety);
 // C of a periodic system at rest: equal local steps, then the probe; `reference` is not changed.
 ElasticReport measure_elastic(const System& reference, const ProbeSettings& settings, double safety);
 
-// build_assembly(probe_config(config)) and measure_elastic with the elastic.* settings.
-ElasticReport elastic_report(const Config& config);
+// build_assembly(probe_config(config)) and measure_elastic with the elastic.* settings; with
+// check_stability, also the stability check of the cell at rest (`demcp elastic --check-stability`).
+ElasticReport elastic_report(const Config& config, bool check_stability = false);
+
+// Stable when both hold: C is positive definite (homogeneous strains, which the periodic cell's
+// Hessian does not contain) and the Hessian has no negative eigenvalue (every other mode).
+bool stable(const ElasticReport& report);
 
 // stiffness.json (INTERFACE.md): C_voigt_Pa, C11_Pa, C12_Pa, C44_Pa, zener, asymmetry,
-// cubic_residual, K_Pa, G_Pa, plus relax_steps, elements, bonds.
+// cubic_residual, K_Pa, G_Pa, plus relax_steps, elements, bonds, born_min_eigenvalue_Pa and, when
+// checked, stability (Hessian extremes and the verdict).
 std::string stiffness_json(const ElasticReport& report);
 
 // Affine stiffness (THEORY.md eq. 1.1) of the system's intact bonds as they are: their own directions,
@@ -67,8 +77,12 @@ struct CubicTarget {
 
 struct MaterialEntry {
   std::string id, name;
+  std::string structure;  // fcc, bcc, B2, rock salt, ... (the table's column)
   CubicTarget constants;  // Pa
 };
+
+// Metals and alloys of the table: the fcc, bcc, B2 and γ/γ′ rows.
+bool is_metal(const MaterialEntry& m);
 
 // Folder holding cubic_elastic_constants.csv: $DEMCP_DATA_DIR, else <exe dir>/../../data, else
 // <exe dir>/../share/demcp (the first that holds the file). InputError if none does.
@@ -125,8 +139,9 @@ struct FitOptions {
 
 struct FitIteration {
   PairModel parameters;
-  CubicTarget affine;    // affine estimate at these parameters
+  CubicTarget affine;    // affine estimate at these parameters (pair fits)
   CubicTarget measured;  // the probe's C at these parameters
+  CubicTarget delta{};   // ΔC of the many-body term, crystal frame (many-body fits; zero for pairs)
 };
 
 struct FitResult {
@@ -135,10 +150,18 @@ struct FitResult {
   std::array<double, 3> rel_error;  // (achieved - target) / target for C11, C12, C44
   bool reachable;                 // every |rel_error| <= tolerance
   std::string reason;             // why not, when not reachable
-  PairModel parameters;
+  PairModel parameters;           // pair fits: the fitted laws; many-body fits: only the modulus
+  std::string model = "pair";     // pair | manybody
+  ManyBodyModel manybody{};       // the fitted term (type none for pair fits)
+  std::optional<StabilityReport> stability;  // of the fitted crystal (many-body fits)
+  // The configuration keys the fit sets, as --set takes them (on top of the base configuration).
+  std::vector<std::pair<std::string, std::string>> settings;
   std::vector<FitIteration> iterations;
   std::size_t elements, bonds;
 };
+
+// The single-crystal periodic cell the fits and the map run on: probe_config(base), grains.count 1.
+Config fit_cell_config(const Config& base);
 
 // Fits pair_family to the target on the single-crystal periodic packing of probe_config(base) (its
 // seed, grains.count forced to 1), the axis set chosen by the target's Zener ratio: an affine first
@@ -148,8 +171,31 @@ struct FitResult {
 // returned with reachable = false and the reason. Deterministic for a given seed.
 FitResult fit_pair_model(const CubicTarget& target, const Config& base, const FitOptions& options = {});
 
+// Fits the local-strain term (THEORY.md §2.3) on top of the base configuration's own pair bonds, on
+// the same cell as fit_pair_model. The pair part keeps its laws; its modulus is set so that it carries
+// exactly the cubic mode (bulk K, tetragonal C', shear C44) it has least of relative to the target, so
+// the first ΔC = C_target − C_pair is positive semi-definite and cannot destabilise. ΔC is then
+// corrected mode by mode from the measured C (a secant on each mode's response to its ΔC, which
+// relaxation makes less than 1). The fitted crystal gets the stability check; an unstable or
+// unconverged fit is reported not reachable, with the reason. Sets bonds.modulus and manybody.*.
+inline constexpr FitOptions kManyBodyFitOptions{.probe_iterations = 4, .tolerance = 0.02, .converged = 0.01};
+FitResult fit_manybody_model(const CubicTarget& target, const Config& base,
+                             const FitOptions& options = kManyBodyFitOptions);
+
+// What a many-body fit needs besides the target, shared by fits to several targets on one base: the
+// fit cell with its pair bonds at rest and their measured C.
+struct ManyBodyFitCell {
+  System paired;
+  ElasticReport pair_alone;
+  ProbeSettings settings;
+  double safety;
+};
+ManyBodyFitCell manybody_fit_cell(const Config& base);
+FitResult fit_manybody_model(const CubicTarget& target, const ManyBodyFitCell& cell,
+                             const FitOptions& options = kManyBodyFitOptions);
+
 // fit.json (INTERFACE.md): target, achieved (C11_Pa, C12_Pa, C44_Pa), rel_error, reachable, reason,
-// parameters (config keys), model ("pair"), iterations.
+// parameters (config keys), model (pair | manybody), iterations, and stability for many-body fits.
 std::string fit_json(const FitResult& result);
 
 // ---- Reachable domain -------------------------------------------------------------------------

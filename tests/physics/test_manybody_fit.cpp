@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+// `demcp fit --model manybody` (THEORY.md §2.3) on the default random packing: every metal of the
+// reference table within 2 % on C11, C12 and C44 and stable; a random Cu polycrystal of 100 grains
+// with the fitted parameters inside the Hashin–Shtrikman bounds (THEORY.md §3, §8 T11); an undamped
+// run of the fitted crystal conserving energy.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "demcp/backend/cpu.hpp"
+#include "demcp/dynamics/step.hpp"
+#include "demcp/simulation/assembly.hpp"
+#include "demcp/simulation/calibration.hpp"
+
+using namespace demcp;
+
+namespace {
+
+std::vector<std::string> as_overrides(const std::vector<std::pair<std::string, std::string>>& settings) {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : settings) out.push_back(key + "=" + value);
+  return out;
+}
+
+const FitResult& copper_fit() {
+  static const FitResult fit = fit_manybody_model(material_constants("cu"), default_config({}));
+  return fit;
+}
+
+double total_energy(const System& s) {
+  return cpu::kinetic_energy(s) + cpu::bond_energy(s) + cpu::manybody_energy(s);
+}
+
+// Fits each metal of `ids` (all metals of the table when empty) and checks each within 2 % and stable.
+void expect_metals_fitted(const std::vector<std::string>& ids) {
+  const ManyBodyFitCell cell = manybody_fit_cell(default_config({}));
+  std::printf("%-18s %7s %7s %7s | %7s %7s %7s | %6s %6s %6s | %s\n", "id", "C11", "C12", "C44", "C11_fit", "C12_fit",
+              "C44_fit", "err11%", "err12%", "err44%", "lambda_min/lambda_max");
+  int fitted = 0;
+  for (const MaterialEntry& m : material_table()) {
+    if (!is_metal(m) || (!ids.empty() && std::find(ids.begin(), ids.end(), m.id) == ids.end())) continue;
+    ++fitted;
+    const FitResult r = fit_manybody_model(m.constants, cell);
+    ASSERT_TRUE(r.stability.has_value());
+    std::printf("%-18s %7.1f %7.1f %7.1f | %7.1f %7.1f %7.1f | %+6.2f %+6.2f %+6.2f | %.2e\n", m.id.c_str(),
+                m.constants.C11 * 1e-9, m.constants.C12 * 1e-9, m.constants.C44 * 1e-9, r.achieved.C11 * 1e-9,
+                r.achieved.C12 * 1e-9, r.achieved.C44 * 1e-9, 100 * r.rel_error[0], 100 * r.rel_error[1],
+                100 * r.rel_error[2], r.stability->lambda_min / r.stability->lambda_max);
+    std::fflush(stdout);
+    EXPECT_TRUE(r.reachable) << m.id << ": " << r.reason;
+    for (double e : r.rel_error) EXPECT_LE(std::abs(e), 0.02) << m.id;
+    EXPECT_TRUE(r.stability->stable) << m.id;
+  }
+  EXPECT_EQ(fitted, ids.empty() ? fitted : static_cast<int>(ids.size()));
+}
+
+}  // namespace
+
+TEST(ManyBodyFit, RepresentativeMetalsWithinTwoPercent) {
+  // fcc and bcc, Zener ratio 1.0 (W) to 3.2 (Cu), Cauchy ratio C12/C44 up to 3.7 (Au).
+  expect_metals_fitted({"cu", "ni", "al", "au", "fe", "w"});
+}
+
+// Every metal of the table: about 30 s each on one core (scripts/fit_all_materials.sh runs it).
+TEST(ManyBodyFit, DISABLED_EveryMetalOfTheTableWithinTwoPercent) { expect_metals_fitted({}); }
+
+TEST(ManyBodyFit, CopperPolycrystalInsideHashinShtrikmanBounds) {
+  const FitResult& fit = copper_fit();
+  ASSERT_TRUE(fit.reachable) << fit.reason;
+  std::vector<std::string> overrides = as_overrides(fit.settings);
+  overrides.push_back("grains.count=100");
+  const Config c = probe_config(default_config(overrides), 8000);
+  const Assembly a = build_assembly(c);
+  const ElasticReport r = measure_elastic(a.system, probe_settings(c), c.get_real("dynamics.safety_factor"));
+  std::printf("Cu polycrystal: %zu elements, 100 grains, K %.2f GPa, G %.2f GPa (HS %.2f-%.2f), residual %.3g\n",
+              r.elements, r.iso.K * 1e-9, r.iso.G * 1e-9, 45.96, 49.45, r.crystal.residual);
+  EXPECT_NEAR(r.iso.K, 137.07e9, 0.02 * 137.07e9);
+  EXPECT_GE(r.iso.G, 45.96e9);
+  EXPECT_LE(r.iso.G, 49.45e9);
+}
+
+TEST(ManyBodyFit, FittedCopperUndampedRunConservesEnergy) {
+  const FitResult& fit = copper_fit();
+  ASSERT_TRUE(fit.reachable) << fit.reason;
+  const Config c = fit_cell_config(default_config(as_overrides(fit.settings)));
+  System s = build_assembly(c).system;
+  s.model.damping.local = s.model.damping.viscous = 0.0;
+  s.model.bond.rules.break_in_tension = s.model.bond.rules.break_in_shear = false;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> gauss;
+  double v_scale = 1e-3;  // m/s: strains of order 1e-6, far below any bond strength
+  for (Vec3& v : s.elements.v) v = v_scale * Vec3(gauss(rng), gauss(rng), gauss(rng));
+  // Velocity Verlet's energy error is second order in dt and bounded: halving dt divides it by 4.
+  const auto drift = [&](double dt, int steps) {
+    System run = s;
+    run.dt = dt;
+    evaluate_forces(run, false);
+    const double e0 = total_energy(run);
+    double worst = 0;
+    for (int n = 0; n < steps; ++n) {
+      step(run, false);
+      worst = std::max(worst, std::abs(total_energy(run) - e0));
+    }
+    return std::pair{worst, e0};
+  };
+  const double dt = s.dt;
+  const auto [coarse, e0] = drift(dt, 2000);
+  const auto [fine, e0_fine] = drift(0.5 * dt, 4000);
+  std::printf("fitted Cu, undamped: |dE|/E0 %.3g at dt, %.3g at dt/2\n", coarse / e0, fine / e0_fine);
+  EXPECT_LT(coarse, 0.01 * e0);
+  EXPECT_GT(coarse / fine, 3.0);
+  EXPECT_LT(coarse / fine, 5.0);
+}
