@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -106,25 +107,53 @@ TEST(Cli, BuiltInDefaultIsExamplesDefaultYaml) {
   EXPECT_EQ(demcp::config_hash(builtin), demcp::config_hash(file));
 }
 
-TEST(Cli, SameSeedSameBitsOnOneAndTwoThreads) {
-  // A cylinder of about 6 000 elements (above the size where the loops go parallel), 300 steps.
-  const fs::path d = scratch("threads");
-  const std::string common =
-      " --quiet --max-steps 300 --set specimen.shape=cylinder --set specimen.gauge_diameter=6e-3"
-      " --set specimen.gauge_length=12e-3 --set output.record_every=20 --set output.vtk=false --set output.plot=false";
+namespace {
+// Runs `common` on 1 and on 2 threads and expects the same CSV, bit for bit; returns the 2-thread summary.
+std::string expect_same_bits_on_one_and_two_threads(const std::string& name, const std::string& common) {
+  const fs::path d = scratch(name);
   const Result one = run("run" + common + " --threads 1 --out " + (d / "t1").string());
   const Result two = run("run" + common + " --threads 2 --out " + (d / "t2").string());
-  ASSERT_EQ(one.code, 0) << one.output;
-  ASSERT_EQ(two.code, 0) << two.output;
+  EXPECT_EQ(one.code, 0) << one.output;
+  EXPECT_EQ(two.code, 0) << two.output;
   const std::string a = read(d / "t1" / "stress_strain.csv"), b = read(d / "t2" / "stress_strain.csv");
   EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 10);
   EXPECT_EQ(a, b);
   // Large enough that the loops really run on two threads (they go parallel above 4 096 items).
   const std::string summary = read(d / "t2" / "summary.json");
   const auto at = summary.find("\"n_elements\": ");
-  ASSERT_NE(at, std::string::npos);
-  EXPECT_GT(std::stol(summary.substr(at + 14)), 4096);
+  EXPECT_NE(at, std::string::npos);
+  if (at != std::string::npos) {
+    EXPECT_GT(std::stol(summary.substr(at + 14)), 4096);
+  }
   EXPECT_NE(summary.find("\"threads\": 2"), std::string::npos);
+  return summary;
+}
+
+double summary_number(const std::string& summary, const std::string& key) {
+  const auto at = summary.find("\"" + key + "\": ");
+  if (at == std::string::npos) return NAN;
+  return std::strtod(summary.c_str() + at + key.size() + 4, nullptr);
+}
+
+// A cylinder of about 6 000 elements (above the size where the loops go parallel), 300 steps.
+const std::string threads_run =
+    " --quiet --max-steps 300 --set specimen.shape=cylinder --set specimen.gauge_diameter=6e-3"
+    " --set specimen.gauge_length=12e-3 --set output.record_every=20 --set output.vtk=false --set output.plot=false";
+}  // namespace
+
+TEST(Cli, SameSeedSameBitsOnOneAndTwoThreads) { expect_same_bits_on_one_and_two_threads("threads", threads_run); }
+
+namespace {
+// Rewiring every 10 steps, with bonds weak in shear and grips four times faster, so that pairs slide
+// into the bonding gap within the few hundred steps of these runs.
+const std::string rewiring =
+    " --set bonds.rewiring=true --set bonds.rewiring_interval=10 --set bonds.shear_strength=0.3e9"
+    " --set bonds.reform_limit=0.3 --set loading.velocity=20";
+}  // namespace
+
+TEST(Cli, SameBitsOnOneAndTwoThreadsWithRewiring) {
+  const std::string summary = expect_same_bits_on_one_and_two_threads("threads_rewiring", threads_run + rewiring);
+  EXPECT_GT(summary_number(summary, "bonds_created"), 0) << summary;
 }
 
 namespace {
@@ -138,22 +167,56 @@ std::string file_bytes(const fs::path& p) {
 }
 }  // namespace
 
-TEST(Cli, ResumeContinuesBitIdentically) {
-  // Run 2N steps, versus run N, checkpoint, resume for N more.
-  const fs::path d = scratch("resume");
-  const Result whole = run("run" + small_run + " --max-steps 400 --checkpoint-every 200 --out " + (d / "whole").string());
-  ASSERT_EQ(whole.code, 0) << whole.output;
-  const Result first = run("run" + small_run + " --max-steps 200 --out " + (d / "parts").string());
-  ASSERT_EQ(first.code, 0) << first.output;
+namespace {
+// Runs 2N steps, versus N, checkpoint, resume for N more: the same CSV, final checkpoint and VTU series.
+// Returns the folder holding both runs, whole/ and parts/.
+fs::path expect_resume_bit_identical(const std::string& name, const std::string& options) {
+  const fs::path d = scratch(name);
+  const Result whole = run("run" + options + " --max-steps 400 --checkpoint-every 200 --out " + (d / "whole").string());
+  EXPECT_EQ(whole.code, 0) << whole.output;
+  const Result first = run("run" + options + " --max-steps 200 --out " + (d / "parts").string());
+  EXPECT_EQ(first.code, 0) << first.output;
   const Result rest = run("run --quiet --resume " + (d / "parts").string() + " --max-steps 400");
-  ASSERT_EQ(rest.code, 0) << rest.output;
+  EXPECT_EQ(rest.code, 0) << rest.output;
   EXPECT_EQ(read(d / "whole" / "stress_strain.csv"), read(d / "parts" / "stress_strain.csv"));
   const std::string ckpt = "checkpoint/checkpoint_000000000400.bin";
-  ASSERT_TRUE(fs::exists(d / "whole" / ckpt));
+  EXPECT_TRUE(fs::exists(d / "whole" / ckpt));
   EXPECT_EQ(file_bytes(d / "whole" / ckpt), file_bytes(d / "parts" / ckpt));  // the whole final state
   // The VTU series lists each frame once, in order.
   const std::string pvd = read(d / "parts" / "vtk" / "series.pvd");
   EXPECT_EQ(pvd, read(d / "whole" / "vtk" / "series.pvd"));
+  return d;
+}
+
+// The value in column `column` of the CSV row of step `step` (NaN if there is none).
+double csv_value_at_step(const std::string& csv, int step, const std::string& column) {
+  std::stringstream lines(csv);
+  std::string line, cell;
+  std::getline(lines, line);
+  std::stringstream header(line);
+  int index = 0, wanted = -1;
+  while (std::getline(header, cell, ',')) {
+    if (cell == column) wanted = index;
+    ++index;
+  }
+  while (std::getline(lines, line)) {
+    std::stringstream row(line);
+    std::vector<std::string> cells;
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    if (wanted >= 0 && !cells.empty() && std::stol(cells[0]) == step) return std::stod(cells.at(static_cast<std::size_t>(wanted)));
+  }
+  return NAN;
+}
+}  // namespace
+
+TEST(Cli, ResumeContinuesBitIdentically) { expect_resume_bit_identical("resume", small_run); }
+
+TEST(Cli, ResumeWithRewiringContinuesBitIdentically) {
+  // Bonds created before the checkpoint travel in it; more are created after the resume.
+  const fs::path d = expect_resume_bit_identical("resume_rewiring", small_run + rewiring);
+  const double at_checkpoint = csv_value_at_step(read(d / "parts" / "stress_strain.csv"), 200, "bonds_created");
+  EXPECT_GT(at_checkpoint, 0);
+  EXPECT_GT(summary_number(read(d / "parts" / "summary.json"), "bonds_created"), at_checkpoint);
 }
 
 TEST(Cli, KilledRunResumesToTheSameResult) {
@@ -201,14 +264,6 @@ TEST(Cli, CorruptCheckpointIsRefusedWithExitTwo) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("checkpoint"), std::string::npos) << r.output;
 }
-
-namespace {
-double summary_number(const std::string& summary, const std::string& key) {
-  const auto at = summary.find("\"" + key + "\": ");
-  if (at == std::string::npos) return NAN;
-  return std::strtod(summary.c_str() + at + key.size() + 4, nullptr);
-}
-}  // namespace
 
 TEST(Cli, PaperCasesOneAndThreeFailAsThePaperFound) {
   // examples/paper/case1.yaml (bonds 7.5x stronger in shear) and case3.yaml (6.7x weaker in shear), run

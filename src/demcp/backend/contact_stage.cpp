@@ -12,14 +12,6 @@ namespace demcp::cpu {
 
 namespace {
 
-std::uint32_t bond_between(const System& s, std::uint32_t i, std::uint32_t j) {
-  for (std::uint32_t k = s.adjacency.offset[i]; k < s.adjacency.offset[i + 1]; ++k) {
-    const std::uint32_t b = s.adjacency.entries[k] >> 1;
-    if (s.bonds.i[b] == i && s.bonds.j[b] == j) return b;
-  }
-  return no_bond;
-}
-
 void rebuild_contact_list(System& s) {
   ContactList& c = s.contacts;
   const Elements& e = s.elements;
@@ -32,7 +24,7 @@ void rebuild_contact_list(System& s) {
   c.pairs = find_pairs(e.x, 2 * r_max + c.skin, s.cell);
   c.bond.resize(c.pairs.size());
   c.force_j.assign(c.pairs.size(), Vec3::Zero());
-  for (std::size_t k = 0; k < c.pairs.size(); ++k) c.bond[k] = bond_between(s, c.pairs[k].i, c.pairs[k].j);
+  for (std::size_t k = 0; k < c.pairs.size(); ++k) c.bond[k] = find_bond(s, c.pairs[k].i, c.pairs[k].j);
   c.x_at_build = e.x;
   // Per-element contact lists in contact order (2*contact + 1 when the element is the j end).
   c.adjacency.offset.assign(e.size() + 1, 0);

@@ -156,6 +156,16 @@ void collect_bond_events(System& s) {
     if (failing[b]) s.events.push_back(b);
 }
 
+void collect_rewiring_pairs(System& s) {
+  s.new_pairs.clear();
+  for_each_pair(s.elements.x, bonding_cutoff(s), s.cell,
+                [&](std::uint32_t i, std::uint32_t j, const Vec3& branch, const std::array<std::int8_t, 3>& image) {
+                  if (within_bonding_gap(s, i, j, branch) && find_bond(s, i, j) == no_bond)
+                    s.new_pairs.push_back({i, j, image});
+                });
+  sort_pairs(s.new_pairs);
+}
+
 double kinetic_energy(const System& s) {
   const Elements& e = s.elements;
   double k = 0;

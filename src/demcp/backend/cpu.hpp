@@ -38,6 +38,9 @@ void half_kick(System& s);
 void drift(System& s);
 // Collects flagged bonds into s.events in id order.
 void collect_bond_events(System& s);
+// Rewiring stage (MODEL.md §5): collects into s.new_pairs, sorted by (i, j), every pair within the
+// bonding gap that has no bond in any state (cell-grid search, serial: the order is fixed).
+void collect_rewiring_pairs(System& s);
 // Kinetic energy of all elements, translational and rotational (J), with the inertia the dynamics use
 // (density-scaled when density scaling is on).
 double kinetic_energy(const System& s);

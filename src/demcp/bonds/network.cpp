@@ -78,21 +78,37 @@ std::uint32_t add_bond(System& s, std::uint32_t i, std::uint32_t j, const std::a
   return b;
 }
 
+double bonding_cutoff(const System& s) {
+  const Elements& e = s.elements;
+  const double r_max = e.size() ? *std::max_element(e.radius.begin(), e.radius.end()) : 0.0;
+  return 2.0 * r_max * (1.0 + 0.5 * s.model.bond.gap_tolerance) * (1.0 + 1e-9);
+}
+
+bool within_bonding_gap(const System& s, std::uint32_t i, std::uint32_t j, const Vec3& branch) {
+  const double ri = s.elements.radius[i], rj = s.elements.radius[j];
+  const double gap = branch.norm() - ri - rj;
+  return gap <= s.model.bond.gap_tolerance * 0.5 * (ri + rj) * (1.0 + 1e-9);
+}
+
+std::uint32_t find_bond(const System& s, std::uint32_t i, std::uint32_t j) {
+  for (std::uint32_t k = s.adjacency.offset[i]; k < s.adjacency.offset[i + 1]; ++k) {
+    const std::uint32_t b = s.adjacency.entries[k] >> 1;
+    if (s.bonds.i[b] == i && s.bonds.j[b] == j) return b;
+  }
+  return no_bond;
+}
+
 void create_bond_network(System& s) {
   s.bonds = Bonds{};
   const Elements& e = s.elements;
-  const double r_max = e.size() ? *std::max_element(e.radius.begin(), e.radius.end()) : 0.0;
-  const double tol = s.model.bond.gap_tolerance;
-  const double cutoff = 2.0 * r_max * (1.0 + 0.5 * tol) * (1.0 + 1e-9);
   std::vector<PairCandidate> bonded;
-  for (const PairCandidate& p : find_pairs(e.x, cutoff, s.cell)) {
-    const double ri = e.radius[p.i], rj = e.radius[p.j];
+  for (const PairCandidate& p : find_pairs(e.x, bonding_cutoff(s), s.cell)) {
     Vec3 branch = e.x[p.j] - e.x[p.i];
     if (s.cell.periodic) branch += s.cell.shift(p.image);
-    const double gap = branch.norm() - ri - rj;
-    if (gap <= tol * 0.5 * (ri + rj) * (1.0 + 1e-9)) bonded.push_back(p);
+    if (within_bonding_gap(s, p.i, p.j, branch)) bonded.push_back(p);
   }
-  reserve_bonds(s.bonds, bonded.size());
+  // Room for the bonds rewiring will add, so the run does not reallocate every array at its first ones.
+  reserve_bonds(s.bonds, bonded.size() + (s.model.bond.rewiring ? bonded.size() / 4 : 0));
   for (const PairCandidate& p : bonded) add_bond(s, p.i, p.j, p.image);
   build_adjacency(s);
 }

@@ -19,6 +19,16 @@ inline Vec3 bond_branch(const System& s, std::uint32_t b) {
 // Bonds every pair whose surface gap is within the bonding gap; replaces any existing bonds.
 void create_bond_network(System& s);
 
+// Centre distance below which a pair may be within the bonding gap (the pair search cutoff).
+double bonding_cutoff(const System& s);
+
+// Whether elements i and j, branch vector x_j - x_i apart, are within the bonding gap: surface gap at
+// most bonds.gap_tolerance × their mean radius (MODEL.md §2.4; the same test at assembly and rewiring).
+bool within_bonding_gap(const System& s, std::uint32_t i, std::uint32_t j, const Vec3& branch);
+
+// The bond joining i < j in any state, from the adjacency, or no_bond.
+std::uint32_t find_bond(const System& s, std::uint32_t i, std::uint32_t j);
+
 // Appends a stress-free bond between i < j at the current geometry; returns its index.
 std::uint32_t add_bond(System& s, std::uint32_t i, std::uint32_t j, const std::array<std::int8_t, 3>& image);
 

@@ -100,7 +100,12 @@ const std::vector<ParamSpec>& parameter_table() {
               "bonded geometry stays broken for good."},
       {.key = "bonds.rewiring", .type = boolean, .default_value = "false",
        .doc = "Bond elements that come within the bonding gap during deformation (beyond the "
-              "paper, MODEL.md §5)."},
+              "paper, MODEL.md §5): stress-free at creation, with the stiffness of their direction "
+              "in the crystal frame; pairs with a bond in any state, even one failed for good, "
+              "get none."},
+      {.key = "bonds.rewiring_interval", .type = integer, .default_value = "50", .min = 1, .max = 1e9,
+       .doc = "Steps between rewiring searches: a pair that comes within the bonding gap is bonded "
+              "at most this many steps later, where it then is."},
 
       {.key = "contact.enabled", .type = boolean, .default_value = "false",
        .doc = "Compression-only contact between unbonded touching elements, against "

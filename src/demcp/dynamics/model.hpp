@@ -23,7 +23,8 @@ struct BondModel {
   bool reform = true;
   double reform_limit = 0.3;       // δ_max as a fraction of the pair's mean radius
   double gap_tolerance = 0.1;      // bonding gap as a fraction of the pair's mean radius
-  bool rewiring = false;
+  bool rewiring = false;           // bond pairs that come within the gap during deformation (MODEL.md §5)
+  int rewiring_interval = 50;      // steps between rewiring searches
 };
 
 enum class HardeningScheme : std::uint8_t { none, self, neighbour, next_nearest, exponential };

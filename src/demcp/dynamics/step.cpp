@@ -8,6 +8,7 @@
 #include "demcp/bonds/events.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/bonds/parallel_bond.hpp"
+#include "demcp/bonds/rewiring.hpp"
 
 namespace demcp {
 
@@ -26,6 +27,10 @@ void step(System& s, bool measure) {
   cpu::half_kick(s);             // 6. v(t + dt/2) -> v(t + dt)
   cpu::collect_bond_events(s);   // 7. bonds over their strength, in id order
   apply_bond_events(s);          // 8. break, reform or fail for good; harden
+  if (s.model.bond.rewiring && (s.step + 1) % static_cast<std::uint64_t>(s.model.bond.rewiring_interval) == 0) {
+    cpu::collect_rewiring_pairs(s);  // 9. unbonded pairs within the bonding gap, every rewiring_interval steps
+    create_rewired_bonds(s);         // 10. new stress-free bonds, in pair order
+  }
   s.time += s.dt;
   ++s.step;
 }

@@ -65,6 +65,7 @@ struct System {
   ManyBodyData manybody;
   ContactList contacts;
   std::vector<std::uint32_t> events;  // scratch: bonds whose criterion was met this step, in id order
+  std::vector<PairCandidate> new_pairs;  // scratch: unbonded pairs within the bonding gap (rewiring), sorted
   std::vector<std::uint32_t> visit_stamp;  // scratch for neighbourhood walks (hardening), per bond
   std::vector<std::uint32_t> element_stamp;  // the same, per element
   std::uint32_t stamp = 0;

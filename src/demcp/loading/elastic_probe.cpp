@@ -79,6 +79,7 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
     for (int sign = 0; sign < 2; ++sign) {
       System s = reference;
       s.model.bond.rules.break_in_tension = s.model.bond.rules.break_in_shear = false;
+      s.model.bond.rewiring = false;  // the elastic response of the assembled network: no new bonds either
       for (Vec3& w : s.elements.omega) w.setZero();
       for (Vec3& v : s.elements.v) v.setZero();
       const Mat3 F = Mat3::Identity() + voigt_strain(J, sign == 0 ? settings.strain : -settings.strain);

@@ -62,10 +62,14 @@ std::vector<PairCandidate> find_pairs(const std::vector<Vec3>& x, double cutoff,
                                      const std::array<std::int8_t, 3>& shift) {
     pairs.push_back({i, j, shift});
   });
+  sort_pairs(pairs);
+  return pairs;
+}
+
+void sort_pairs(std::vector<PairCandidate>& pairs) {
   std::sort(pairs.begin(), pairs.end(), [](const PairCandidate& a, const PairCandidate& b) {
     return a.i != b.i ? a.i < b.i : a.j < b.j;
   });
-  return pairs;
 }
 
 namespace {

@@ -19,6 +19,9 @@ struct PairCandidate {
 // and at least 2 cutoffs wide so that the minimum image is the only image within reach.
 std::vector<PairCandidate> find_pairs(const std::vector<Vec3>& x, double cutoff, const Cell& cell);
 
+// Sorts pairs by (i, j).
+void sort_pairs(std::vector<PairCandidate>& pairs);
+
 // The same search, calling visit(i, j, branch) for each pair instead of storing it; the visiting order
 // is deterministic (cell by cell). Used by the packing relaxation, which needs no list.
 template <class Visit>

@@ -79,6 +79,7 @@ Model model_from_config(const Config& c) {
   b.reform_limit = c.get_real("bonds.reform_limit");
   b.gap_tolerance = c.get_real("bonds.gap_tolerance");
   b.rewiring = c.get_bool("bonds.rewiring");
+  b.rewiring_interval = static_cast<int>(c.get_int("bonds.rewiring_interval"));
   HardeningModel& h = m.hardening;
   h.scheme = hardening_scheme(c.get_string("hardening.scheme"));
   h.self_increment = c.get_real("hardening.self_increment");
@@ -89,8 +90,6 @@ Model model_from_config(const Config& c) {
   m.damping.local = c.get_real("dynamics.damping");
   m.damping.viscous = c.get_real("dynamics.viscous_damping");
   m.contact.enabled = c.get_bool("contact.enabled");
-  // Declared in the schema but not yet computed by the engine: refuse rather than silently ignore.
-  c.require(!b.rewiring, "bonds.rewiring", "rewiring is not implemented yet; set it to false");
   ManyBodyModel& mb = m.manybody;
   const std::string mb_type = c.get_string("manybody.type");
   mb.type = mb_type == "volumetric"     ? ManyBodyType::volumetric
