@@ -264,21 +264,3 @@ TEST(Cli, CorruptCheckpointIsRefusedWithExitTwo) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("checkpoint"), std::string::npos) << r.output;
 }
-
-TEST(Cli, PaperCasesOneAndThreeFailAsThePaperFound) {
-  // examples/paper/case1.yaml (bonds 7.5x stronger in shear) and case3.yaml (6.7x weaker in shear), run
-  // as they are: Case 1 breaks in tension, Case 3 in shear, and Case 3 reaches the larger strain before
-  // fracture (Truszkowska et al. 2017, Fig. 6a).
-  const fs::path d = scratch("cases");
-  const std::string opts = " --quiet --set output.vtk=false --set output.plot=false --out ";
-  const Result one = run("run " + (source_dir() / "examples/paper/case1.yaml").string() + opts + (d / "c1").string());
-  ASSERT_EQ(one.code, 0) << one.output;
-  const Result three = run("run " + (source_dir() / "examples/paper/case3.yaml").string() + opts + (d / "c3").string());
-  ASSERT_EQ(three.code, 0) << three.output;
-  const std::string s1 = read(d / "c1" / "summary.json"), s3 = read(d / "c3" / "summary.json");
-  EXPECT_GT(summary_number(s1, "bonds_broken_tension"), 10 * summary_number(s1, "bonds_broken_shear"));
-  EXPECT_GT(summary_number(s3, "bonds_broken_shear"), 10 * summary_number(s3, "bonds_broken_tension"));
-  EXPECT_GT(summary_number(s3, "strain_at_ultimate"), summary_number(s1, "strain_at_ultimate"));
-  EXPECT_NE(s1.find("\"fractured\": true"), std::string::npos);
-  EXPECT_NE(s3.find("\"fractured\": true"), std::string::npos);
-}

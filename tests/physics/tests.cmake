@@ -1,2 +1,3 @@
 demcp_add_test(test_lattice_elastic SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_lattice_elastic.cpp LIBS demcp_loading)
 demcp_add_test(test_dogbone_modulus SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_dogbone_modulus.cpp LIBS demcp_simulation)
+demcp_add_test(test_paper_results SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_paper_results.cpp LIBS demcp_simulation LABELS slow)

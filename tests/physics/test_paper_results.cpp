@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: MIT
+// The paper's results (Truszkowska et al. 2017, Figs. 6a and 7) from its example configs, on smaller
+// specimens so each test runs in about a minute on 2 cores (label `slow`: `ctest -LE slow` skips them):
+// the non-hardening cases on a dog-bone of gauge diameter 3.5 mm (6 000 elements), the hardening
+// schemes on the paper's small cylinder (examples/paper/hardening_exponential_cylinder.yaml, 2 600
+// elements). Thresholds are set from the spread measured over seeds 1-3 (numbers in the comments).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "demcp/simulation/tensile_run.hpp"
+
+using namespace demcp;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Curve {
+  nlohmann::json summary;
+  std::vector<double> strain, stress;  // extensometer strain, stress (Pa)
+  std::vector<double> grip;            // grip strain
+};
+
+// Runs examples/paper/<example>.yaml with the overrides (no frames, no plot) and reads its outputs.
+Curve run_example(const std::string& example, std::vector<std::string> overrides) {
+  const fs::path source = std::getenv("DEMCP_SOURCE_DIR");
+  std::string tag = example;
+  for (const std::string& o : overrides) tag += "_" + o;
+  for (char& c : tag)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  const fs::path out = fs::temp_directory_path() / ("demcp_paper_" + std::to_string(getpid())) / tag;
+  fs::remove_all(out);
+  overrides.insert(overrides.end(), {"output.vtk=false", "output.plot=false"});
+  const Config config = load_config((source / "examples" / "paper" / (example + ".yaml")).string(), overrides);
+  RunOptions options;
+  options.out_dir = out;
+  options.quiet = true;
+  run_tensile_test(config, options);
+  Curve c;
+  c.summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  std::ifstream csv(out / "stress_strain.csv");
+  std::string line, cell;
+  std::getline(csv, line);
+  std::vector<std::string> header;
+  for (std::stringstream h(line); std::getline(h, cell, ',');) header.push_back(cell);
+  auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t strain = column("strain"), stress = column("stress_Pa"), grip = column("grip_strain");
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    for (std::stringstream r(line); std::getline(r, cell, ',');) row.push_back(std::stod(cell));
+    c.strain.push_back(row.at(strain));
+    c.stress.push_back(row.at(stress));
+    c.grip.push_back(row.at(grip));
+  }
+  return c;
+}
+
+double number(const Curve& c, const char* key) { return c.summary.at(key).get<double>(); }
+
+// Mean stress over the records whose strain lies in [lo, hi) before the peak of strain (the
+// extensometer strain falls back once the specimen necks outside the marks); NaN if none.
+double mean_stress(const Curve& c, double lo, double hi) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < c.strain.size(); ++k) {
+    if (k > 0 && c.strain[k] < c.strain[k - 1]) break;
+    if (c.strain[k] >= lo && c.strain[k] < hi) {
+      sum += c.stress[k];
+      ++n;
+    }
+  }
+  return n ? sum / n : NAN;
+}
+
+}  // namespace
+
+namespace {
+
+// Grip strain where the stress first falls below loading.fracture_drop (0.3) of its peak, after it.
+// The extensometer's strain is no measure of ductility here: once the specimen necks outside its
+// marks it falls back (summary.json strain_at_fracture is below strain_at_ultimate).
+double grip_strain_at_fracture(const Curve& c) {
+  const auto peak = static_cast<std::size_t>(std::max_element(c.stress.begin(), c.stress.end()) - c.stress.begin());
+  for (std::size_t k = peak + 1; k < c.stress.size(); ++k)
+    if (c.stress[k] < 0.3 * c.stress[peak]) return c.grip[k - 1];
+  return NAN;
+}
+
+const std::vector<std::string> small_dogbone = {"specimen.gauge_diameter=3.5e-3"};
+
+}  // namespace
+
+TEST(PaperCases, CaseThreeIsTheMostDuctileCaseOneBreaksInTensionCaseThreeInShear) {
+  // Measured, seeds 1/2/3: grip strain at fracture Case 1 1.18/1.10/1.10 %, Case 3 1.64/1.71/1.73 %;
+  // breaks Case 1 all in tension (25 850 / 0 in shear, seed 1), Case 3 70x more in shear.
+  const Curve one = run_example("case1", small_dogbone), three = run_example("case3", small_dogbone);
+  EXPECT_TRUE(one.summary.at("fractured").get<bool>());
+  EXPECT_TRUE(three.summary.at("fractured").get<bool>());
+  EXPECT_GT(number(one, "bonds_broken_tension"), 10 * number(one, "bonds_broken_shear"));
+  EXPECT_GT(number(three, "bonds_broken_shear"), 10 * number(three, "bonds_broken_tension"));
+  EXPECT_GT(grip_strain_at_fracture(three), grip_strain_at_fracture(one));
+  EXPECT_GT(number(three, "strain_at_ultimate"), number(one, "strain_at_ultimate"));
+}
+
+TEST(PaperCases, RewiringCreatesBondsInCaseThree) {
+  // Measured, seeds 1/2/3: 34/61/46 bonds created (of 20 300); grip strain at fracture 1.70/1.71/1.67 %
+  // against 1.64/1.71/1.73 % without rewiring: no effect on ductility that stands out of the seed
+  // spread, so none is asserted.
+  std::vector<std::string> on = small_dogbone;
+  on.push_back("bonds.rewiring=true");
+  const Curve c = run_example("case3", on);
+  EXPECT_GT(number(c, "bonds_created"), 0);
+  EXPECT_TRUE(c.summary.at("fractured").get<bool>());
+}
+
+namespace {
+
+// The small cylinder with the scheme and seed given.
+Curve cylinder(const std::string& scheme, int seed, std::vector<std::string> extra = {}) {
+  extra.push_back("hardening.scheme=" + scheme);
+  extra.push_back("seed=" + std::to_string(seed));
+  return run_example("hardening_exponential_cylinder", extra);
+}
+
+}  // namespace
+
+TEST(Hardening, SelfSchemeRaisesTheFlowStressWithStrain) {
+  // Measured (mean stress over the strain window, MPa), seeds 1/2/3: scheme (i) 1166/1153/1126 at 1-1.5 %,
+  // 1316/1289/1253 at 2-3 %, 1372/1255/1309 at 3-4 %; without hardening 1266/1136 at 2-3 % (seeds 1/2),
+  // and by 3-4 % it has fractured or fallen (1179, seed 1).
+  const Curve self = cylinder("self", 1), none = cylinder("none", 1);
+  EXPECT_GT(mean_stress(self, 0.03, 0.04), mean_stress(self, 0.01, 0.015));
+  EXPECT_GT(mean_stress(self, 0.02, 0.03), mean_stress(none, 0.02, 0.03));
+}
+
+TEST(Hardening, SmallerAlphaHardensMore) {
+  // Scheme (iii): α = 2 reaches ln(h0/cutoff)/α = 3.7 mean diameters, α = 20 only 0.37, which is
+  // closer than any neighbouring bond centre, so α = 20 hardens the re-formed bond alone (its run is
+  // bit-identical to scheme (i)). Same packing, so the comparison is paired.
+  const Curve a2 = cylinder("exponential", 1, {"hardening.alpha=2"}), a20 = cylinder("exponential", 1, {"hardening.alpha=20"});
+  EXPECT_GT(mean_stress(a2, 0.02, 0.03), mean_stress(a20, 0.02, 0.03));
+  EXPECT_GT(mean_stress(a2, 0.03, 0.04), mean_stress(a20, 0.03, 0.04));
+  EXPECT_GT(number(a2, "ultimate_stress_Pa"), number(a20, "ultimate_stress_Pa"));
+}
+
+TEST(Hardening, SchemesAgreeWithinTheSeedSpread) {
+  // The paper: "the model seems relatively insensitive to how hardening is implemented". Mean stress at
+  // 2-3 % strain, MPa: seed 1 (i) 1316, (ii) 1331, (iii) α = 5 1317; seed 2 1289, 1325, 1308; scheme
+  // (i) over seeds 1/2/3 1316/1289/1253. The schemes on one packing differ less than one scheme over
+  // packings.
+  std::vector<double> schemes, seeds;
+  for (const char* s : {"self", "neighbour", "exponential"}) schemes.push_back(mean_stress(cylinder(s, 1), 0.02, 0.03));
+  seeds.push_back(schemes[0]);
+  for (int seed : {2, 3}) seeds.push_back(mean_stress(cylinder("self", seed), 0.02, 0.03));
+  auto range = [](const std::vector<double>& v) {
+    return *std::max_element(v.begin(), v.end()) - *std::min_element(v.begin(), v.end());
+  };
+  for (double v : schemes) EXPECT_TRUE(std::isfinite(v));
+  for (double v : seeds) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_LT(range(schemes), range(seeds));
+}
