@@ -367,7 +367,7 @@ constexpr double kAspectMin = 0.25, kAspectMax = 8.0, kRatioMin = 0.5, kRatioMax
 // secant along their line, three or more a plane (a Broyden-like update of the affine model).
 struct Correction {
   std::array<double, 3> value{};
-  std::array<Vec2, 3> slope{};
+  std::array<Vec2, 3> slope{Vec2::Zero(), Vec2::Zero(), Vec2::Zero()};  // Eigen types are not zeroed by {}
   Vec2 centre = Vec2::Zero();
   std::array<double, 3> at(const Vec2& x) const {
     std::array<double, 3> out{};
