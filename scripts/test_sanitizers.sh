@@ -3,7 +3,7 @@
 # (cli: determinism on 1 and 2 threads, resume, SIGKILL, bad input); any report stops the test that
 # made it and fails the script. Left out: the physics tests (labels physics and long: minutes each
 # under ASan, e.g. LatticeElastic.T1 420 s against 6 s in Release; long ones not even built), soak,
-# and Cli.PaperCasesOneAndThreeFailAsThePaperFound (two full dog-bone runs).
+# and Cli.ManyBodyFit* (a many-body fit and a probe, about a minute in Release).
 #   address: AddressSanitizer + UndefinedBehaviorSanitizer (GCC) in build-asan/.
 #   thread:  ThreadSanitizer (clang, LLVM's libomp with its Archer tool) in build-tsan/: the tests
 #            that run code on several threads (below).
@@ -16,7 +16,7 @@ jobs=$(nproc)
 # -O2 (Eigen is slow without inlining), line tables only (-g1: readable stacks, a quicker build),
 # assertions on (no NDEBUG).
 common=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O2 -g1" -DDEMCP_BENCH=OFF -DDEMCP_LONG_TESTS=OFF)
-skip=(-E '^Cli\.PaperCases')
+skip=(-E '^Cli\.ManyBodyFit')
 
 for kind in "${kinds[@]}"; do
   case "$kind" in

@@ -2,3 +2,5 @@ demcp_add_test(test_lattice_elastic SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_latti
   LABEL physics)
 demcp_add_test(test_dogbone_modulus SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_dogbone_modulus.cpp LIBS demcp_simulation
   LABEL long)
+demcp_add_test(test_paper_results SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_paper_results.cpp LIBS demcp_simulation
+  LABEL long)

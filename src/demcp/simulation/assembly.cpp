@@ -81,6 +81,7 @@ Model model_from_config(const Config& c) {
   b.reform_limit = c.get_real("bonds.reform_limit");
   b.gap_tolerance = c.get_real("bonds.gap_tolerance");
   b.rewiring = c.get_bool("bonds.rewiring");
+  b.rewiring_interval = static_cast<int>(c.get_int("bonds.rewiring_interval"));
   HardeningModel& h = m.hardening;
   h.scheme = hardening_scheme(c.get_string("hardening.scheme"));
   h.self_increment = c.get_real("hardening.self_increment");
@@ -91,8 +92,6 @@ Model model_from_config(const Config& c) {
   m.damping.local = c.get_real("dynamics.damping");
   m.damping.viscous = c.get_real("dynamics.viscous_damping");
   m.contact.enabled = c.get_bool("contact.enabled");
-  // Declared in the schema but not yet computed by the engine: refuse rather than silently ignore.
-  c.require(!b.rewiring, "bonds.rewiring", "rewiring is not implemented yet; set it to false");
   ManyBodyModel& mb = m.manybody;
   const std::string mb_type = c.get_string("manybody.type");
   mb.type = mb_type == "volumetric"     ? ManyBodyType::volumetric
@@ -264,6 +263,8 @@ Assembly build_assembly(const Config& c) {
   if (!periodic) a.floaters_removed = remove_floaters(s, 3);
   if (s.bonds.size() == 0)
     throw InputError("key 'bonds.gap_tolerance': no bonds were formed; increase it or check the packing");
+  for (std::size_t k = 0; k < e.size(); ++k) e.x_ref[k] = e.x[k];
+  cpu::refresh_manybody(s);  // reference vectors of the many-body term: the assembled geometry
   a.critical_dt = critical_timestep(s);
   const double dt_user = c.get_real("dynamics.timestep");
   const double safety = c.get_real("dynamics.safety_factor");
@@ -282,8 +283,6 @@ Assembly build_assembly(const Config& c) {
                           dt_user, a.critical_dt));
     s.dt = dt_user > 0 ? dt_user : safety * a.critical_dt;
   }
-  for (std::size_t k = 0; k < e.size(); ++k) e.x_ref[k] = e.x[k];
-  cpu::refresh_manybody(s);  // reference vectors of the many-body term: the assembled geometry
   return a;
 }
 
