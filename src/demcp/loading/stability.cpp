@@ -149,9 +149,12 @@ StabilityReport check_stability(const System& s, const StabilitySettings& settin
     Q.push_back(q);
     A.apply(q, w);
     alpha.push_back(q.dot(w));
-    // Full reorthogonalisation: Ritz values without the ghost copies plain Lanczos makes.
-    project_out(Q, w);
-    project_out(rigid, w);
+    // Full reorthogonalisation, twice ("twice is enough"): once is not, where β gets small (the null
+    // space of unstiffened rotations), and the Ritz values then leave the spectrum.
+    for (int pass = 0; pass < 2; ++pass) {
+      project_out(Q, w);
+      project_out(rigid, w);
+    }
     const double b = w.norm();
     const double scale = std::abs(alpha.front()) + std::abs(alpha.back()) + 1e-300;
     if (k + 1 == m_max || b < 1e-12 * scale) {
