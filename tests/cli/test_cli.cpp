@@ -3,6 +3,7 @@
 // the built-in default equals examples/default.yaml; the same seed gives the same bits on 1 and 2 threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -326,6 +327,34 @@ TEST(Cli, TimestepAboveTheCriticalStepIsRefusedUnlessForced) {
     EXPECT_GT(summary_number(read(d / "forced" / "summary.json"), "elements_escaped_max"), 0);
     EXPECT_NE(forced.output.find("left the domain"), std::string::npos) << forced.output;
   }
+}
+
+TEST(Cli, BlowUpIsExitThreeNamingStepAndElementAndOutputsStayValid) {
+  // Unbreakable bonds and 10 × the critical step: velocity Verlet grows without bound above it
+  // (THEORY.md §8 T7), so the state overflows; the run must stop with exit 3 naming the step and the
+  // element, and the CSV written so far must still parse (whole rows under its header).
+  const fs::path d = scratch("blowup");
+  const Result probe = run("run" + small_run + " --max-steps 1 --out " + (d / "probe").string());
+  ASSERT_EQ(probe.code, 0) << probe.output;
+  const double critical = summary_number(read(d / "probe" / "summary.json"), "critical_dt_s");
+  char dt[96];
+  std::snprintf(dt, sizeof dt, " --set dynamics.timestep=%.17g", 10 * critical);
+  const Result r = run("run" + small_run + dt +
+                       " --max-steps 5000 --set dynamics.allow_unstable_timestep=true --set bonds.break_in_tension=false"
+                       " --set bonds.break_in_shear=false --out " + (d / "run").string());
+  ASSERT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("numerical failure at step "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(": element "), std::string::npos) << r.output;
+  std::istringstream csv(read(d / "run" / "stress_strain.csv"));
+  std::string header, line;
+  ASSERT_TRUE(std::getline(csv, header));
+  const auto columns = std::count(header.begin(), header.end(), ',');
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 0);
 }
 
 TEST(Cli, BrittleSpecimenSeparatesIntoPiecesAndTheRunSaysSo) {
