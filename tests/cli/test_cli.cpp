@@ -297,19 +297,26 @@ TEST(Cli, ManyBodyFitRefusesAnUnstableTarget) {
   EXPECT_NE(r.output.find("not a stable cubic crystal"), std::string::npos) << r.output;
 }
 
+// The critical step of the small run's specimen, from a one-step run into dir/probe.
+double small_run_critical_step(const fs::path& dir) {
+  const Result probe = run("run" + small_run + " --max-steps 1 --out " + (dir / "probe").string());
+  EXPECT_EQ(probe.code, 0) << probe.output;
+  return summary_number(read(dir / "probe" / "summary.json"), "critical_dt_s");
+}
+
+std::string timestep_setting(double dt) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, " --set dynamics.timestep=%.17g", dt);
+  return buf;
+}
+
 TEST(Cli, TimestepAboveTheCriticalStepIsRefusedUnlessForced) {
   // The critical step of this specimen, from a one-step run; central differences are stable below it
   // and grow without bound above it (THEORY.md §6, tested on a chain by Integrator.T7).
   const fs::path d = scratch("timestep");
-  const Result probe = run("run" + small_run + " --max-steps 1 --out " + (d / "probe").string());
-  ASSERT_EQ(probe.code, 0) << probe.output;
-  const double critical = summary_number(read(d / "probe" / "summary.json"), "critical_dt_s");
+  const double critical = small_run_critical_step(d);
   ASSERT_GT(critical, 0);
-  auto dt = [](double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " --set dynamics.timestep=%.17g", v);
-    return std::string(buf);
-  };
+  const auto dt = timestep_setting;
   const Result below = run("run" + small_run + " --max-steps 200" + dt(0.9 * critical) + " --out " + (d / "below").string());
   EXPECT_EQ(below.code, 0) << below.output;
   EXPECT_EQ(below.output.find("warning: dynamics.timestep"), std::string::npos) << below.output;
@@ -334,12 +341,9 @@ TEST(Cli, BlowUpIsExitThreeNamingStepAndElementAndOutputsStayValid) {
   // (THEORY.md §8 T7), so the state overflows; the run must stop with exit 3 naming the step and the
   // element, and the CSV written so far must still parse (whole rows under its header).
   const fs::path d = scratch("blowup");
-  const Result probe = run("run" + small_run + " --max-steps 1 --out " + (d / "probe").string());
-  ASSERT_EQ(probe.code, 0) << probe.output;
-  const double critical = summary_number(read(d / "probe" / "summary.json"), "critical_dt_s");
-  char dt[96];
-  std::snprintf(dt, sizeof dt, " --set dynamics.timestep=%.17g", 10 * critical);
-  const Result r = run("run" + small_run + dt +
+  const double critical = small_run_critical_step(d);
+  ASSERT_GT(critical, 0);
+  const Result r = run("run" + small_run + timestep_setting(10 * critical) +
                        " --max-steps 5000 --set dynamics.allow_unstable_timestep=true --set bonds.break_in_tension=false"
                        " --set bonds.break_in_shear=false --out " + (d / "run").string());
   ASSERT_EQ(r.code, 3) << r.output;
