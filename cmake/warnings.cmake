@@ -1,6 +1,7 @@
 # Warnings and sanitizers as target properties, applied to demcp's own targets only.
 function(demcp_target_options target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # No errno from math functions: sqrt then compiles to one instruction, with no branch to a libm call.
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
   if(DEMCP_ARCH)
     target_compile_options(${target} PRIVATE -march=${DEMCP_ARCH})
   endif()

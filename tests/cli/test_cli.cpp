@@ -214,8 +214,9 @@ double csv_value_at_step(const std::string& csv, int step, const std::string& co
 TEST(Cli, ResumeContinuesBitIdentically) { expect_resume_bit_identical("resume", small_run); }
 
 TEST(Cli, ResumeWithRewiringContinuesBitIdentically) {
-  // Bonds created before the checkpoint travel in it; more are created after the resume.
-  const fs::path d = expect_resume_bit_identical("resume_rewiring", small_run + rewiring);
+  // Bonds created before the checkpoint travel in it; more are created after the resume. Rewiring makes
+  // only a few bonds in this small pull; seed 3's packing makes some on both sides of step 200.
+  const fs::path d = expect_resume_bit_identical("resume_rewiring", small_run + rewiring + " --seed 3");
   const double at_checkpoint = csv_value_at_step(read(d / "parts" / "stress_strain.csv"), 200, "bonds_created");
   EXPECT_GT(at_checkpoint, 0);
   EXPECT_GT(summary_number(read(d / "parts" / "summary.json"), "bonds_created"), at_checkpoint);

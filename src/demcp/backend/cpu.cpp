@@ -12,6 +12,10 @@ ParallelBondParams bond_params(const System& s, std::size_t b) {
   return {s.bonds.kn[b], s.bonds.ks[b], s.bonds.radius[b], s.model.bond.moment_factor,
           s.model.bond.moment_contribution};
 }
+// Component-wise choice (not a ternary on vectors, which the compiler keeps as a branch).
+Vec3 select(bool keep_first, const Vec3& a, const Vec3& b) {
+  return {keep_first ? a.x() : b.x(), keep_first ? a.y() : b.y(), keep_first ? a.z() : b.z()};
+}
 ParallelBondState bond_state(const Bonds& B, std::size_t b) {
   return {B.rest_length[b], B.fn[b], B.fs[b], B.mt[b], B.mb[b], B.slip[b]};
 }
@@ -22,35 +26,53 @@ void evaluate_bonds(System& s) {
   const Elements& e = s.elements;
   const double dt = s.dt;
   const StrengthRules rules = s.model.bond.rules;
+  const double moment_factor = s.model.bond.moment_factor, beta = s.model.bond.moment_contribution;
+  const Mat3 H = s.cell.periodic ? s.cell.H : Mat3::Zero();
+  // Raw pointers, so the compiler sees that the stores below cannot move the arrays themselves.
+  const Vec3 *const x = e.x.data(), *const omega = e.omega.data();
+  const double* const radius = e.radius.data();
+  const std::uint32_t *const bi_ = B.i.data(), *const bj_ = B.j.data();
+  const std::array<std::int8_t, 3>* const image = B.image.data();
+  const BondState* const state = B.state.data();
+  const double *const kn = B.kn.data(), *const ks = B.ks.data(), *const bond_radius = B.radius.data();
+  const double *const rest_length = B.rest_length.data(), *const tensile = B.tensile_strength.data(),
+               *const cohesion = B.shear_strength.data();
+  double *const fn = B.fn.data(), *const mt = B.mt.data();
+  Vec3 *const fs = B.fs.data(), *const mb = B.mb.data(), *const slip = B.slip.data(),
+       *const branch_prev = B.branch_prev.data();
+  Vec3 *const force_j = B.force_j.data(), *const torque_i = B.torque_i.data(), *const torque_j = B.torque_j.data();
+  std::uint8_t* const failing = B.failing.data();
   const auto n = static_cast<std::ptrdiff_t>(B.size());
+  // Branch-free body over all bonds, intact or not, so the loop vectorises across bonds; a failed
+  // bond's history is left as it was and its outputs are zero. simd:static keeps every thread's chunk
+  // a multiple of the vector width, so each bond goes through the same code whatever the thread count.
 #pragma omp parallel for schedule(static) if (n > 4096)
-  for (std::ptrdiff_t bi = 0; bi < n; ++bi) {
-    const auto b = static_cast<std::size_t>(bi);
-    if (B.state[b] != BondState::intact) {
-      B.force_j[b] = B.torque_i[b] = B.torque_j[b] = Vec3::Zero();
-      continue;
-    }
-    const std::uint32_t i = B.i[b], j = B.j[b];
+  for (std::ptrdiff_t b = 0; b < n; ++b) {
+    const bool intact = state[b] == BondState::intact;
+    const std::uint32_t i = bi_[b], j = bj_[b];
     ParallelBondInput in;
-    in.branch = bond_branch(s, static_cast<std::uint32_t>(b));
-    in.branch_prev = B.branch_prev[b];
-    in.dtheta_i = e.omega[i] * dt;
-    in.dtheta_j = e.omega[j] * dt;
-    in.radius_i = e.radius[i];
-    in.radius_j = e.radius[j];
-    const ParallelBondOutput out = evaluate_parallel_bond(bond_params(s, b), bond_state(B, b), in);
-    B.fn[b] = out.next.fn;
-    B.fs[b] = out.next.fs;
-    B.mt[b] = out.next.mt;
-    B.mb[b] = out.next.mb;
-    B.slip[b] = out.next.slip;
-    B.branch_prev[b] = in.branch;
-    B.force_j[b] = out.force_j;
-    B.torque_i[b] = out.torque_i;
-    B.torque_j[b] = out.torque_j;
-    const double area = bond_section(B.radius[b]).area;
-    B.failing[b] = static_cast<std::uint8_t>(
-        failure_mode(rules, out.sigma, out.tau, out.next.fn / area, B.tensile_strength[b], B.shear_strength[b]));
+    // x_j - x_i plus the periodic image shift (zero in an open cell: no branch in the loop).
+    in.branch = x[j] - x[i] + H * Vec3(image[b][0], image[b][1], image[b][2]);
+    in.branch_prev = branch_prev[b];
+    in.dtheta_i = omega[i] * dt;
+    in.dtheta_j = omega[j] * dt;
+    in.radius_i = radius[i];
+    in.radius_j = radius[j];
+    const ParallelBondParams p{kn[b], ks[b], bond_radius[b], moment_factor, beta};
+    const ParallelBondState st{rest_length[b], fn[b], fs[b], mt[b], mb[b], slip[b]};
+    const ParallelBondOutput out = evaluate_parallel_bond(p, st, in);
+    const double area = bond_section(bond_radius[b]).area;
+    const FailureMode mode = failure_mode(rules, out.sigma, out.tau, out.next.fn / area, tensile[b], cohesion[b]);
+    fn[b] = intact ? out.next.fn : st.fn;
+    fs[b] = select(intact, out.next.fs, st.fs);
+    mt[b] = intact ? out.next.mt : st.mt;
+    mb[b] = select(intact, out.next.mb, st.mb);
+    slip[b] = select(intact, out.next.slip, st.slip);
+    branch_prev[b] = select(intact, in.branch, in.branch_prev);
+    force_j[b] = select(intact, out.force_j, Vec3::Zero());
+    torque_i[b] = select(intact, out.torque_i, Vec3::Zero());
+    torque_j[b] = select(intact, out.torque_j, Vec3::Zero());
+    failing[b] = intact ? static_cast<std::uint8_t>(mode) : std::uint8_t{0};
   }
 }
 

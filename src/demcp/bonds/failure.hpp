@@ -15,13 +15,13 @@ struct StrengthRules {
   double tan_friction = 0.0;  // τ_c = c - (F_n/A) tan φ
 };
 
-// Tension is checked first: a bond over both limits counts as a tensile failure.
+// Tension is checked first: a bond over both limits counts as a tensile failure. Written without
+// branches, so the bond loop that calls it vectorises.
 inline FailureMode failure_mode(const StrengthRules& rules, double sigma, double tau, double normal_stress,
                                 double tensile_strength, double cohesion) {
-  if (rules.break_in_tension && sigma >= tensile_strength) return FailureMode::tension;
-  const double shear_limit = cohesion - normal_stress * rules.tan_friction;
-  if (rules.break_in_shear && tau >= shear_limit) return FailureMode::shear;
-  return FailureMode::none;
+  const bool tension = rules.break_in_tension & (sigma >= tensile_strength);
+  const bool shear = rules.break_in_shear & (tau >= cohesion - normal_stress * rules.tan_friction);
+  return static_cast<FailureMode>(int{tension} + 2 * int{!tension & shear});
 }
 
 // A failed bond re-forms while the pair is still close to its original bonded geometry: neither the gap

@@ -5,6 +5,7 @@
 // moments are incremental, with the stored vectors carried along with the rotating bond frame.
 // Sign conventions: n points from i to j; tension positive; forces and moments are those on j.
 #pragma once
+#include <algorithm>
 #include <cmath>
 
 #include "demcp/core/math.hpp"
@@ -51,41 +52,32 @@ struct ParallelBondOutput {
   double sigma, tau;  // rim stresses (Pa)
 };
 
-// Rotation matrix taking unit vector u to unit vector w (Rodrigues, no trigonometry).
-inline Mat3 rotation_between(const Vec3& u, const Vec3& w) {
-  const Vec3 k = u.cross(w);
-  const double c = u.dot(w);
-  if (c <= -1.0 + 1e-12) return -Mat3::Identity();  // antiparallel: not reachable within one step
-  Mat3 r = (k / (1.0 + c)) * k.transpose();
-  r.diagonal().array() += c;
-  r(0, 1) -= k.z(); r(1, 0) += k.z();
-  r(0, 2) += k.y(); r(2, 0) -= k.y();
-  r(1, 2) -= k.x(); r(2, 1) += k.x();
-  return r;
+// Carrying the stored in-plane vectors (shear force, bending moment, slip) with the bond frame.
+// They lie in the plane normal to the previous direction u; tilting it onto the new direction w is
+// the Rodrigues rotation u -> w, which for such v reduces to v - (w.v)/(1 + u.w) (u + w). The guard
+// keeps an antiparallel flip (impossible within one step) finite instead of dividing by zero.
+inline Vec3 tilt_in_plane(const Vec3& v, const Vec3& u, const Vec3& w) {
+  return v - (w.dot(v) / std::max(1.0 + u.dot(w), 1e-12)) * (u + w);
 }
 
-// Rotation matrix by angle about a unit axis. Per-step spins are tiny (ω dt ~ 1e-6), where the Taylor
-// series is exact to round-off and much cheaper than sin and cos.
-inline Mat3 rotation_about(const Vec3& axis, double angle) {
+// cos and sin of a per-step spin angle by their Taylor series: exact to round-off for |angle| <= 0.1 rad,
+// far beyond what one stable step turns an element (omega dt ~ 1e-6), and free of branches and libm
+// calls, so the bond loop vectorises.
+struct SpinCosSin {
   double c, s;
+};
+inline SpinCosSin spin_cos_sin(double angle) {
   const double a2 = angle * angle;
-  if (a2 < 1e-6) {
-    c = 1.0 - 0.5 * a2 * (1.0 - a2 / 12.0);
-    s = angle * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0));
-  } else {
-    c = std::cos(angle);
-    s = std::sin(angle);
-  }
-  Mat3 r = ((1.0 - c) * axis) * axis.transpose();
-  r.diagonal().array() += c;
-  const Vec3 a = s * axis;
-  r(0, 1) -= a.z(); r(1, 0) += a.z();
-  r(0, 2) += a.y(); r(2, 0) -= a.y();
-  r(1, 2) -= a.x(); r(2, 1) += a.x();
-  return r;
+  const double c = 1.0 - 0.5 * a2 * (1.0 - a2 / 12.0 * (1.0 - a2 / 30.0 * (1.0 - a2 / 56.0 * (1.0 - a2 / 90.0))));
+  const double s = angle * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0 * (1.0 - a2 / 72.0))));
+  return {c, s};
 }
 
-inline Vec3 rotate_about(const Vec3& axis, double angle, const Vec3& v) { return rotation_about(axis, angle) * v; }
+// Spin of v (normal to the unit axis n) about n, then removal of the round-off drift out of the plane.
+inline Vec3 spin_in_plane(const Vec3& v, const Vec3& n, SpinCosSin cs) {
+  const Vec3 r = cs.c * v + cs.s * n.cross(v);
+  return r - n * n.dot(r);
+}
 
 // Elastic energy stored in the bond's springs (J).
 inline double parallel_bond_energy(const ParallelBondParams& p, const ParallelBondState& s) {
@@ -99,33 +91,30 @@ inline double parallel_bond_energy(const ParallelBondParams& p, const ParallelBo
   return e;
 }
 
-inline ParallelBondOutput evaluate_parallel_bond(const ParallelBondParams& p, const ParallelBondState& s,
+// Always inlined: the bond loop of the back-end vectorises across bonds only with the body in view.
+[[gnu::always_inline]] inline ParallelBondOutput evaluate_parallel_bond(const ParallelBondParams& p, const ParallelBondState& s,
                                                  const ParallelBondInput& in) {
   const BondSection sec = bond_section(p.radius);
   const double length = in.branch.norm();
   const Vec3 n = in.branch / length;
-  const Vec3 n_prev = in.branch_prev.normalized();
+  const Vec3 n_prev = in.branch_prev / in.branch_prev.norm();
 
   // Carry the stored shear force, bending moment and slip with the bond frame: tilt n_prev -> n,
   // then spin about n by the mean twist of the two elements.
-  const double spin = 0.5 * (in.dtheta_i + in.dtheta_j).dot(n);
-  const Mat3 frame_rotation = rotation_about(n, spin) * rotation_between(n_prev, n);
-  auto carry = [&](const Vec3& v) {
-    const Vec3 r = frame_rotation * v;
-    return Vec3(r - n * n.dot(r));  // remove round-off drift out of the contact plane
-  };
+  const SpinCosSin spin = spin_cos_sin(0.5 * (in.dtheta_i + in.dtheta_j).dot(n));
   ParallelBondOutput out;
   out.next = s;
-  out.next.fs = carry(s.fs);
-  out.next.mb = carry(s.mb);
-  out.next.slip = carry(s.slip);
+  out.next.fs = spin_in_plane(tilt_in_plane(s.fs, n_prev, n), n, spin);
+  out.next.mb = spin_in_plane(tilt_in_plane(s.mb, n_prev, n), n, spin);
+  out.next.slip = spin_in_plane(tilt_in_plane(s.slip, n_prev, n), n, spin);
 
   // Relative displacement of the contact point of j with respect to that of i; the lever arms use the
   // mid-step direction so a rigid rotation gives zero increment to third order in the angle.
   const double gap = length - in.radius_i - in.radius_j;
   const double arm_i = in.radius_i + 0.5 * gap;
   const double arm_j = in.radius_j + 0.5 * gap;
-  const Vec3 n_mid = (in.branch + in.branch_prev).normalized();
+  const Vec3 mid = in.branch + in.branch_prev;
+  const Vec3 n_mid = mid / mid.norm();
   const Vec3 du = (in.branch - in.branch_prev) + in.dtheta_j.cross(-arm_j * n_mid) -
                   in.dtheta_i.cross(arm_i * n_mid);
   const Vec3 du_shear = du - n * n.dot(du);

@@ -70,6 +70,17 @@ Packing random_packing(const RandomPackingParams& p) {
     for (int k = 0; k < 3; ++k) out.x[i][k] = uniform01(rng) * p.box[k];
     out.radius[i] = a + (b - a) * uniform01(rng);
   }
+  // Spheres in Morton order, so the relaxation sweeps below walk memory as they walk space (random
+  // order makes each sweep cache-missing and the set-up super-linear in the element count).
+  const std::vector<std::uint32_t> order = morton_order(out.x);
+  std::vector<Vec3> x(n);
+  std::vector<double> radius(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    x[k] = out.x[order[k]];
+    radius[k] = out.radius[order[k]];
+  }
+  out.x = std::move(x);
+  out.radius = std::move(radius);
   // Grow from 60 % of full size in 20 stages, relaxing at each, then relax at full size for at most
   // 50 more sweeps (or until the largest overlap is below 0.5 % of the contact distance). Near jamming a
   // few pairs keep overlaps of a few per cent; bonds are made stress-free at the packed geometry, so

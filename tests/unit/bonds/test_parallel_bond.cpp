@@ -3,6 +3,7 @@
 // objectivity under rigid rotation; balance of forces and moments; rim stresses.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <random>
 
 #include "demcp/bonds/parallel_bond.hpp"
@@ -103,7 +104,7 @@ TEST(ParallelBond, RigidRotationKeepsShearForceMagnitudeAndTurnsItWithThePair) {
   Vec3 branch(2 * R, 0, 0);
   const double fs0 = s.fs.norm(), mb0 = s.mb.norm();
   for (int k = 0; k < steps; ++k) {
-    const Vec3 next = rotate_about(axis, dphi, branch);
+    const Vec3 next = Eigen::AngleAxisd(dphi, axis) * branch;
     const auto out = evaluate_parallel_bond(p, s, {next, branch, axis * dphi, axis * dphi, R, R});
     s = out.next;
     branch = next;
@@ -113,7 +114,7 @@ TEST(ParallelBond, RigidRotationKeepsShearForceMagnitudeAndTurnsItWithThePair) {
   const double residual = steps * p.ks * bond_section(p.radius).area * 2 * R * std::pow(dphi, 3) / 24;
   EXPECT_NEAR(s.fs.norm(), fs0, 2 * residual);
   EXPECT_NEAR(s.mb.norm(), mb0, 1e-12 * mb0);
-  const Vec3 expected = rotate_about(axis, 0.5 * M_PI, Vec3(0, 0.7, 0.3));
+  const Vec3 expected = Eigen::AngleAxisd(0.5 * M_PI, axis) * Vec3(0, 0.7, 0.3);
   EXPECT_LT((s.fs - expected).norm(), 2 * residual);
   EXPECT_LT(residual, 1e-5 * fs0);
   EXPECT_NEAR(s.fn, 0.0, 1e-9);
@@ -125,4 +126,34 @@ TEST(ParallelBond, EnergyOfEachSpringIsHalfForceSquaredOverStiffness) {
   ParallelBondState s = rest();
   s.fn = 2.0;
   EXPECT_NEAR(parallel_bond_energy(p, s), 0.5 * 4.0 / (p.kn * sec.area), 1e-15);
+}
+
+TEST(ParallelBond, TiltInPlaneIsTheRotationTakingTheOldAxisToTheNew) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g;
+  for (int k = 0; k < 100; ++k) {
+    const Vec3 u = Vec3(g(rng), g(rng), g(rng)).normalized();
+    const Vec3 w = (u + 0.3 * Vec3(g(rng), g(rng), g(rng))).normalized();
+    Vec3 v = Vec3(g(rng), g(rng), g(rng));
+    v -= u * u.dot(v);  // the stored vectors lie in the old contact plane
+    const Vec3 exact = Eigen::Quaterniond::FromTwoVectors(u, w) * v;
+    EXPECT_LT((tilt_in_plane(v, u, w) - exact).norm(), 1e-14 * v.norm());
+  }
+}
+
+TEST(ParallelBond, SpinSeriesIsCosAndSinToRoundOffUpToATenthOfARadian) {
+  for (double angle : {0.0, 1e-9, -3e-6, 1e-3, 0.05, -0.1}) {
+    const SpinCosSin cs = spin_cos_sin(angle);
+    EXPECT_NEAR(cs.c, std::cos(angle), 2e-16);
+    EXPECT_NEAR(cs.s, std::sin(angle), 2e-16 * std::max(std::abs(angle), 1e-300));
+  }
+}
+
+TEST(ParallelBond, SpinInPlaneIsTheRotationAboutTheAxis) {
+  const Vec3 n = Vec3(1, 2, -2).normalized();
+  Vec3 v(0.3, -0.1, 0.7);
+  v -= n * n.dot(v);
+  const double angle = 0.08;
+  const Vec3 exact = Eigen::AngleAxisd(angle, n) * v;
+  EXPECT_LT((spin_in_plane(v, n, spin_cos_sin(angle)) - exact).norm(), 1e-15);
 }
