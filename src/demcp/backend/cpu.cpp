@@ -43,9 +43,8 @@ void evaluate_bonds(System& s) {
   Vec3 *const force_j = B.force_j.data(), *const torque_i = B.torque_i.data(), *const torque_j = B.torque_j.data();
   std::uint8_t* const failing = B.failing.data();
   const auto n = static_cast<std::ptrdiff_t>(B.size());
-  // Branch-free body over all bonds, intact or not, so the loop vectorises across bonds; a failed
-  // bond's history is left as it was and its outputs are zero. simd:static keeps every thread's chunk
-  // a multiple of the vector width, so each bond goes through the same code whatever the thread count.
+  // A branch-free body over all bonds, intact or not (a failed bond's history is kept and its outputs
+  // are zero): no mispredicted branches, and the body is ready for a vectorising compiler.
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::ptrdiff_t b = 0; b < n; ++b) {
     const bool intact = state[b] == BondState::intact;
