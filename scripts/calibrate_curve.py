@@ -1,0 +1,183 @@
+#!/usr/bin/python3
+"""Fit bond and hardening parameters of a demcp config to a target stress-strain curve.
+
+Each trial is one `demcp run BASE --set KEY=VALUE ...`; its engineering curve (stress_Pa against the
+extensometer strain) is compared with the target at the target's strain points. The objective is the
+root-mean-square of ln(stress / target stress) over those points (symmetric in over- and
+under-prediction, and never saturating, so the search always has a slope); a point the specimen did
+not reach (it fractured first) counts as 1, a factor e, so the search is pushed towards ductility as
+well as the flow stress. Nelder-Mead (scipy) over the logarithms of the parameters, inside the given bounds.
+
+Usage (the README has the Nimonic 75 example):
+  scripts/calibrate_curve.py --base examples/paper/hardening_exponential_cylinder.yaml \
+      --target data/nimonic75_600C_estimate.csv \
+      --param bonds.modulus=100e9:400e9 --param bonds.shear_strength=0.1e9:1e9 \
+      --param hardening.h0=0.005:0.1 --trials 24 --out results/calibration
+
+Writes OUT/calibration.json (best parameters, objective, error at 1, 2, 5 and 10 % strain, strain at
+fracture, every trial) and OUT/calibration.png (target, labelled with its first comment line, and the
+best curve). The target CSV has columns strain,stress_MPa[,band_low_MPa,band_high_MPa].
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+from scipy.optimize import minimize
+
+REPORT_STRAINS = (0.01, 0.02, 0.05, 0.10)
+
+
+def read_target(path):
+    label, rows = None, []
+    with open(path) as f:
+        lines = [l for l in f if l.strip()]
+    for l in lines:
+        if l.startswith("#") and label is None:
+            label = l.lstrip("# ").strip()
+    reader = csv.DictReader(l for l in lines if not l.startswith("#"))
+    for r in reader:
+        rows.append((float(r["strain"]), float(r["stress_MPa"]) * 1e6,
+                     float(r.get("band_low_MPa") or "nan") * 1e6, float(r.get("band_high_MPa") or "nan") * 1e6))
+    return label or os.path.basename(path), np.array(rows)
+
+
+def read_curve(run_dir):
+    strain, stress = [], []
+    with open(os.path.join(run_dir, "stress_strain.csv")) as f:
+        for r in csv.DictReader(f):
+            strain.append(float(r["strain"]))
+            stress.append(float(r["stress_Pa"]))
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        summary = json.load(f)
+    return np.array(strain), np.array(stress), summary
+
+
+def stress_at(strain, stress, eps):
+    """Stress where the curve first reaches strain eps (linear between records); None if it never does."""
+    reached = np.nonzero(strain >= eps)[0]
+    if len(reached) == 0:
+        return None
+    k = reached[0]
+    if k == 0:
+        return stress[0]
+    t = (eps - strain[k - 1]) / (strain[k] - strain[k - 1])
+    return stress[k - 1] + t * (stress[k] - stress[k - 1])
+
+
+def relative_errors(strain, stress, target, points):
+    out = []
+    for eps in points:
+        s = stress_at(strain, stress, eps)
+        ref = np.interp(eps, target[:, 0], target[:, 1])
+        out.append(None if s is None else (s - ref) / ref)
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--base", required=True, help="config to start from")
+    ap.add_argument("--target", required=True, help="target curve CSV (strain,stress_MPa,...)")
+    ap.add_argument("--param", action="append", required=True, metavar="KEY=LO:HI",
+                    help="a parameter to fit, searched on a log scale between LO and HI (> 0)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="fixed override for every trial")
+    ap.add_argument("--trials", type=int, default=24, help="number of demcp runs (default 24)")
+    ap.add_argument("--max-strain", type=float, default=None,
+                    help="fit up to this strain (default: the target's last point)")
+    ap.add_argument("--demcp", default=os.path.join(os.path.dirname(__file__), "..", "build", "apps", "demcp"))
+    ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--out", default="results/calibration")
+    a = ap.parse_args()
+
+    names, lo, hi = [], [], []
+    for p in a.param:
+        key, _, bounds = p.partition("=")
+        l, _, h = bounds.partition(":")
+        if not key or not l or not h or float(l) <= 0 or float(h) <= float(l):
+            sys.exit(f"calibrate_curve: --param {p!r}: expected KEY=LO:HI with 0 < LO < HI")
+        names.append(key)
+        lo.append(math.log(float(l)))
+        hi.append(math.log(float(h)))
+    lo, hi = np.array(lo), np.array(hi)
+    label, target = read_target(a.target)
+    max_strain = a.max_strain if a.max_strain is not None else target[-1, 0]
+    points = [e for e in target[:, 0] if 0 < e <= max_strain + 1e-12]
+    os.makedirs(a.out, exist_ok=True)
+    trials = []
+
+    def run(values):
+        d = tempfile.mkdtemp(prefix="trial_", dir=a.out)
+        cmd = [a.demcp, "run", a.base, "--quiet", "--out", os.path.join(d, "run"),
+               "--set", f"loading.max_strain={max_strain}", "--set", "output.vtk=false", "--set", "output.plot=false"]
+        if a.threads:
+            cmd += ["--threads", str(a.threads)]
+        for s in a.set:
+            cmd += ["--set", s]
+        for k, v in zip(names, values):
+            cmd += ["--set", f"{k}={v:.6g}"]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.exit(f"calibrate_curve: demcp failed (exit {r.returncode}):\n{' '.join(cmd)}\n{r.stderr}")
+        curve = read_curve(os.path.join(d, "run"))
+        shutil.rmtree(d)  # each trial is only its curve
+        return curve
+
+    def objective(z):
+        z = np.clip(z, lo, hi)
+        values = np.exp(z)
+        strain, stress, summary = run(values)
+        errs = relative_errors(strain, stress, target, points)
+        f = math.sqrt(np.mean([1.0 if e is None or e <= -1 else math.log1p(e) ** 2 for e in errs]))
+        trials.append({"parameters": dict(zip(names, values.tolist())), "objective": f,
+                       "strain_at_fracture": summary.get("strain_at_fracture")})
+        print(f"trial {len(trials):3d}: objective {f:.4f} " +
+              " ".join(f"{k}={v:.4g}" for k, v in zip(names, values)), flush=True)
+        return f
+
+    z0 = 0.5 * (lo + hi)
+    simplex = [z0] + [z0 + np.eye(len(names))[k] * 0.25 * (hi - lo)[k] for k in range(len(names))]
+    minimize(objective, z0, method="Nelder-Mead",
+             options={"maxfev": a.trials, "initial_simplex": np.array(simplex), "xatol": 1e-3, "fatol": 1e-4})
+    best = min(trials, key=lambda t: t["objective"])
+    strain, stress, summary = run(np.array([best["parameters"][k] for k in names]))
+    errs = relative_errors(strain, stress, target, REPORT_STRAINS)
+    result = {
+        "base": a.base, "target": a.target, "target_label": label, "fixed": a.set,
+        "best": best["parameters"], "objective": best["objective"],
+        "rel_error_at_strain": {f"{e:g}": err for e, err in zip(REPORT_STRAINS, errs)},
+        "strain_at_fracture": summary.get("strain_at_fracture"),
+        "set_options": " ".join(f"--set {k}={v:.6g}" for k, v in best["parameters"].items()),
+        "trials": trials,
+    }
+    tmp = os.path.join(a.out, "calibration.json.tmp")
+    with open(tmp, "w") as f:
+        json.dump(result, f, indent=2)
+    os.replace(tmp, os.path.join(a.out, "calibration.json"))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4))
+    if not np.all(np.isnan(target[:, 2])):
+        ax.fill_between(100 * target[:, 0], target[:, 2] / 1e6, target[:, 3] / 1e6, color="0.85", label="target band")
+    ax.plot(100 * target[:, 0], target[:, 1] / 1e6, "k--", label=label[:60])
+    ax.plot(100 * strain, stress / 1e6, "C0", label="demcp, best fit")
+    ax.set_xlabel("engineering strain (%)")
+    ax.set_ylabel("engineering stress (MPa)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "calibration.png.tmp.png"), dpi=120)
+    os.replace(os.path.join(a.out, "calibration.png.tmp.png"), os.path.join(a.out, "calibration.png"))
+    print(f"best: {result['set_options']}  objective {best['objective']:.4f}")
+    print("relative error at 1/2/5/10 % strain: " +
+          ", ".join("n/a (fractured)" if e is None else f"{100 * e:+.1f} %" for e in errs))
+
+
+if __name__ == "__main__":
+    main()
