@@ -60,8 +60,7 @@ void evaluate_bonds(System& s) {
     const ParallelBondParams p{kn[b], ks[b], bond_radius[b], moment_factor, beta};
     const ParallelBondState st{rest_length[b], fn[b], fs[b], mt[b], mb[b], slip[b]};
     const ParallelBondOutput out = evaluate_parallel_bond(p, st, in);
-    const double area = bond_section(bond_radius[b]).area;
-    const FailureMode mode = failure_mode(rules, out.sigma, out.tau, out.next.fn / area, tensile[b], cohesion[b]);
+    const FailureMode mode = failure_mode(rules, out.sigma, out.tau, out.normal_stress, tensile[b], cohesion[b]);
     fn[b] = intact ? out.next.fn : st.fn;
     fs[b] = select(intact, out.next.fs, st.fs);
     mt[b] = intact ? out.next.mt : st.mt;

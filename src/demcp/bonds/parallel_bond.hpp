@@ -49,15 +49,22 @@ struct ParallelBondOutput {
   ParallelBondState next;
   Vec3 force_j;
   Vec3 torque_i, torque_j;
-  double sigma, tau;  // rim stresses (Pa)
+  double sigma, tau;     // rim stresses (Pa)
+  double normal_stress;  // F_n / A (Pa), for the friction term of the shear limit
 };
 
 // Carrying the stored in-plane vectors (shear force, bending moment, slip) with the bond frame.
 // They lie in the plane normal to the previous direction u; tilting it onto the new direction w is
-// the Rodrigues rotation u -> w, which for such v reduces to v - (w.v)/(1 + u.w) (u + w). The guard
-// keeps an antiparallel flip (impossible within one step) finite instead of dividing by zero.
-inline Vec3 tilt_in_plane(const Vec3& v, const Vec3& u, const Vec3& w) {
-  return v - (w.dot(v) / std::max(1.0 + u.dot(w), 1e-12)) * (u + w);
+// the Rodrigues rotation u -> w, which for such v reduces to v - (w.v)/(1 + u.w) (u + w). One tilt
+// serves the three vectors of a bond. The guard keeps an antiparallel flip (impossible within one
+// step) finite instead of dividing by zero.
+struct Tilt {
+  Vec3 w, u_plus_w;
+  double inv_one_plus_cos;
+};
+inline Tilt tilt_between(const Vec3& u, const Vec3& w) { return {w, u + w, 1.0 / std::max(1.0 + u.dot(w), 1e-12)}; }
+inline Vec3 tilt_in_plane(const Vec3& v, const Tilt& t) {
+  return v - (t.w.dot(v) * t.inv_one_plus_cos) * t.u_plus_w;
 }
 
 // cos and sin of a per-step spin angle by their Taylor series: exact to round-off for |angle| <= 0.1 rad,
@@ -91,22 +98,25 @@ inline double parallel_bond_energy(const ParallelBondParams& p, const ParallelBo
   return e;
 }
 
-// Always inlined: the bond loop of the back-end vectorises across bonds only with the body in view.
+// Always inlined: the bond loop then keeps the intermediates in registers instead of passing the
+// output struct through memory.
 [[gnu::always_inline]] inline ParallelBondOutput evaluate_parallel_bond(const ParallelBondParams& p, const ParallelBondState& s,
                                                  const ParallelBondInput& in) {
+  // Reciprocals once, then products: divisions are the slowest instructions in the bond loop.
   const BondSection sec = bond_section(p.radius);
   const double length = in.branch.norm();
-  const Vec3 n = in.branch / length;
-  const Vec3 n_prev = in.branch_prev / in.branch_prev.norm();
+  const Vec3 n = in.branch * (1.0 / length);
+  const Vec3 n_prev = in.branch_prev * (1.0 / in.branch_prev.norm());
 
   // Carry the stored shear force, bending moment and slip with the bond frame: tilt n_prev -> n,
   // then spin about n by the mean twist of the two elements.
+  const Tilt tilt = tilt_between(n_prev, n);
   const SpinCosSin spin = spin_cos_sin(0.5 * (in.dtheta_i + in.dtheta_j).dot(n));
   ParallelBondOutput out;
   out.next = s;
-  out.next.fs = spin_in_plane(tilt_in_plane(s.fs, n_prev, n), n, spin);
-  out.next.mb = spin_in_plane(tilt_in_plane(s.mb, n_prev, n), n, spin);
-  out.next.slip = spin_in_plane(tilt_in_plane(s.slip, n_prev, n), n, spin);
+  out.next.fs = spin_in_plane(tilt_in_plane(s.fs, tilt), n, spin);
+  out.next.mb = spin_in_plane(tilt_in_plane(s.mb, tilt), n, spin);
+  out.next.slip = spin_in_plane(tilt_in_plane(s.slip, tilt), n, spin);
 
   // Relative displacement of the contact point of j with respect to that of i; the lever arms use the
   // mid-step direction so a rigid rotation gives zero increment to third order in the angle.
@@ -114,7 +124,7 @@ inline double parallel_bond_energy(const ParallelBondParams& p, const ParallelBo
   const double arm_i = in.radius_i + 0.5 * gap;
   const double arm_j = in.radius_j + 0.5 * gap;
   const Vec3 mid = in.branch + in.branch_prev;
-  const Vec3 n_mid = mid / mid.norm();
+  const Vec3 n_mid = mid * (1.0 / mid.norm());
   const Vec3 du = (in.branch - in.branch_prev) + in.dtheta_j.cross(-arm_j * n_mid) -
                   in.dtheta_i.cross(arm_i * n_mid);
   const Vec3 du_shear = du - n * n.dot(du);
@@ -134,9 +144,12 @@ inline double parallel_bond_energy(const ParallelBondParams& p, const ParallelBo
   out.torque_j = (-arm_j * n).cross(out.force_j) + moment_j;
   out.torque_i = (arm_i * n).cross(-out.force_j) - moment_j;
 
+  // Rim stresses: R/I = 4/(A R) and R/J = 2/(A R).
   const double beta = p.moment_contribution;
-  out.sigma = out.next.fn / sec.area + beta * out.next.mb.norm() * p.radius / sec.inertia;
-  out.tau = out.next.fs.norm() / sec.area + beta * std::abs(out.next.mt) * p.radius / sec.polar;
+  const double inv_area = 1.0 / sec.area, inv_area_radius = 1.0 / (sec.area * p.radius);
+  out.normal_stress = out.next.fn * inv_area;
+  out.sigma = out.normal_stress + beta * out.next.mb.norm() * 4.0 * inv_area_radius;
+  out.tau = out.next.fs.norm() * inv_area + beta * std::abs(out.next.mt) * 2.0 * inv_area_radius;
   return out;
 }
 

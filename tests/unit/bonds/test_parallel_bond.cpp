@@ -137,7 +137,7 @@ TEST(ParallelBond, TiltInPlaneIsTheRotationTakingTheOldAxisToTheNew) {
     Vec3 v = Vec3(g(rng), g(rng), g(rng));
     v -= u * u.dot(v);  // the stored vectors lie in the old contact plane
     const Vec3 exact = Eigen::Quaterniond::FromTwoVectors(u, w) * v;
-    EXPECT_LT((tilt_in_plane(v, u, w) - exact).norm(), 1e-14 * v.norm());
+    EXPECT_LT((tilt_in_plane(v, tilt_between(u, w)) - exact).norm(), 1e-14 * v.norm());
   }
 }
 
