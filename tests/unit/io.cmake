@@ -6,3 +6,4 @@ demcp_add_test(test_progress SOURCES ${CMAKE_CURRENT_LIST_DIR}/io/test_progress.
 demcp_add_test(test_plot_script SOURCES ${CMAKE_CURRENT_LIST_DIR}/io/test_plot_script.cpp LIBS demcp_io)
 # The plot test finds the script through DEMCP_SOURCE_DIR (set by ctest) or, run by hand, this default.
 target_compile_definitions(test_plot_script PRIVATE DEMCP_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
+demcp_add_test(test_vtu_reader SOURCES ${CMAKE_CURRENT_LIST_DIR}/io/test_vtu_reader.cpp LIBS demcp_io)
