@@ -9,6 +9,7 @@
 #include "demcp/io/atomic_file.hpp"
 #include "demcp/simulation/bench.hpp"
 #include "demcp/simulation/calibration.hpp"
+#include "demcp/simulation/frame_fields.hpp"
 #include "demcp/simulation/tensile_run.hpp"
 #include "demcp/util/error.hpp"
 
@@ -151,6 +152,12 @@ int main(int argc, char** argv) {
   map->add_option("--out", map_args.out, "Output folder (default results/map/)");
   map->add_option("--set", map_args.sets, "Override a key of the base configuration");
 
+  std::string fields_ref, fields_cur, fields_out;
+  auto* fields = app.add_subcommand("fields", "D2min and cage strain between two saved frames (REF's intact bonds as cages)");
+  fields->add_option("ref", fields_ref, "Reference frame (.vtu written by demcp run)")->required();
+  fields->add_option("cur", fields_cur, "Current frame (.vtu of the same run)")->required();
+  fields->add_option("--out", fields_out, "VTU to write (default: beside CUR, <CUR>_fields.vtu)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -196,6 +203,19 @@ int main(int argc, char** argv) {
       const std::string cmd = "/usr/bin/python3 '" + std::string(DEMCP_SCRIPTS_DIR) + "/plot_domain.py' '" + out.string() + "'";
       if (std::system(cmd.c_str()) != 0) std::cerr << "demcp: note: domain.png not written (needs /usr/bin/python3 with matplotlib)\n";
       std::cout << m.points.size() << " points; " << (out / "domain.csv").string() << "\n";
+      return 0;
+    }
+    if (*fields) {
+      const fs::path cur = fields_cur;
+      const fs::path out = fields_out.empty() ? cur.parent_path() / (cur.stem().string() + "_fields.vtu") : fs::path(fields_out);
+      const FrameFieldsSummary r = write_fields_between_frames(fields_ref, fields_cur, out);
+      const Mat3& F = r.F_macro;
+      std::cout << r.elements << " elements, " << r.cage_bonds << " cage bonds (intact in REF), " << r.cage_bonds_broken
+                << " of them broken in CUR, " << r.without_cage << " elements with < 3 cage neighbours\n"
+                << "macroscopic F: [" << F(0, 0) << " " << F(0, 1) << " " << F(0, 2) << "; " << F(1, 0) << " " << F(1, 1)
+                << " " << F(1, 2) << "; " << F(2, 0) << " " << F(2, 1) << " " << F(2, 2) << "]\n"
+                << "d2min mean " << r.d2min_mean << " m^2, max " << r.d2min_max << " m^2; shear_strain mean "
+                << r.shear_strain_mean << ", max " << r.shear_strain_max << "; " << out.string() << "\n";
       return 0;
     }
     if (*bench) {

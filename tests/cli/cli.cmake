@@ -2,3 +2,6 @@
 # leave them out by name (scripts/test_sanitizers.sh).
 demcp_add_test(test_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_cli.cpp LIBS demcp_config LABEL cli)
 add_dependencies(test_cli demcp)
+# demcp fields and the plotting scripts (plot_cross_section.py, plot_paper_figures.py) on a small run.
+demcp_add_test(test_fields SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_fields.cpp LIBS demcp_io LABEL cli)
+add_dependencies(test_fields demcp)

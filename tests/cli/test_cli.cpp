@@ -18,26 +18,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "../support/cli.hpp"
 #include "demcp/config/config.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string output;
-};
+using demcp::test::Result;
 
-Result run(const std::string& args) {
-  const char* exe = std::getenv("DEMCP_BINARY") ? std::getenv("DEMCP_BINARY") : DEMCP_TEST_BINARY;
-  const std::string cmd = std::string(exe) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result run(const std::string& args) { return demcp::test::run_demcp(args); }
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("demcp_cli_" + name + "_" + std::to_string(getpid()));

@@ -113,22 +113,24 @@ void create_bond_network(System& s) {
   build_adjacency(s);
 }
 
-void build_adjacency(System& s) {
-  const std::size_t n = s.elements.size();
-  BondAdjacency& adj = s.adjacency;
+void build_adjacency(System& s) { s.adjacency = bond_adjacency(s.elements.size(), s.bonds.i, s.bonds.j); }
+
+BondAdjacency bond_adjacency(std::size_t n, const std::vector<std::uint32_t>& i, const std::vector<std::uint32_t>& j) {
+  BondAdjacency adj;
   adj.offset.assign(n + 1, 0);
-  for (std::size_t b = 0; b < s.bonds.size(); ++b) {
-    ++adj.offset[s.bonds.i[b] + 1];
-    ++adj.offset[s.bonds.j[b] + 1];
+  for (std::size_t b = 0; b < i.size(); ++b) {
+    ++adj.offset[i[b] + 1];
+    ++adj.offset[j[b] + 1];
   }
   for (std::size_t e = 0; e < n; ++e) adj.offset[e + 1] += adj.offset[e];
   adj.entries.resize(adj.offset[n]);
   std::vector<std::uint32_t> fill(adj.offset.begin(), adj.offset.end() - 1);
   // Bonds in id order, so each element's list is sorted by bond id: the gather adds in a fixed order.
-  for (std::uint32_t b = 0; b < s.bonds.size(); ++b) {
-    adj.entries[fill[s.bonds.i[b]]++] = 2 * b;
-    adj.entries[fill[s.bonds.j[b]]++] = 2 * b + 1;
+  for (std::uint32_t b = 0; b < i.size(); ++b) {
+    adj.entries[fill[i[b]]++] = 2 * b;
+    adj.entries[fill[j[b]]++] = 2 * b + 1;
   }
+  return adj;
 }
 
 std::vector<int> coordination(const System& s) {

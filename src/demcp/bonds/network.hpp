@@ -42,6 +42,9 @@ void reserve_bonds(Bonds& bonds, std::size_t n);
 // Recomputes the per-element bond lists; call after bonds are added.
 void build_adjacency(System& s);
 
+// The per-element lists of n elements for bonds joining i[b] and j[b], each list in bond-id order.
+BondAdjacency bond_adjacency(std::size_t n, const std::vector<std::uint32_t>& i, const std::vector<std::uint32_t>& j);
+
 // Per-area stiffnesses of a bond along lab direction n between elements a and b (MODEL.md §4):
 // k̄n = Ē/(Ra+Rb) times the direction factor, averaged over the two grains at a grain boundary.
 struct BondStiffness {

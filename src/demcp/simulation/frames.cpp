@@ -42,6 +42,7 @@ void write_frame(const std::filesystem::path& path, const System& s, const Eleme
              {"velocity", 3, vel.data()},
              {"d2min", 1, f.d2min.data()},
              {"d2min_affine", 1, f.d2min_affine.data()},
+             {"green_lagrange_strain", 9, f.green_strain.data()},
              {"shear_strain", 1, f.shear_strain.data()},
              {"volumetric_strain", 1, f.volumetric_strain.data()}},
             {{"grain", 1, grain.data()}, {"coordination", 1, coordination.data()}}, lines.size() / 2,
