@@ -108,7 +108,13 @@ def plot(args):
     fig.tight_layout()
 
     output = args.output or os.path.join(args.dirs[0], "stress_strain.png")
-    # Save beside the target and rename, so a reader never sees a half-written PNG.
+    save_png(fig, output)
+    plt.close(fig)
+    return output
+
+
+def save_png(fig, output):
+    """Save beside the target and rename, so a reader never sees a half-written PNG."""
     temp = f"{output}.tmp.{os.getpid()}"
     try:
         fig.savefig(temp, format="png")
@@ -116,8 +122,6 @@ def plot(args):
     finally:
         if os.path.exists(temp):
             os.remove(temp)
-    plt.close(fig)
-    return output
 
 
 def main(argv):
