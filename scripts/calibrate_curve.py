@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Fit bond and hardening parameters of a demcp config to a target stress-strain curve.
 
-Each trial is one `demcp run BASE --set KEY=VALUE ...`; its engineering curve (stress_Pa against the
+Each trial is one `demcp run BASE --set KEY=VALUE ...` (to 1.3 times the fitted strain in grip
+strain, which runs ahead of the extensometer's); its engineering curve (stress_Pa against the
 extensometer strain) is compared with the target at the target's strain points. The objective is the
 root-mean-square of ln(stress / target stress) over those points (symmetric in over- and
 under-prediction, and never saturating, so the search always has a slope); a point the specimen did
@@ -114,7 +115,7 @@ def main():
     def run(values):
         d = tempfile.mkdtemp(prefix="trial_", dir=a.out)
         cmd = [a.demcp, "run", a.base, "--quiet", "--out", os.path.join(d, "run"),
-               "--set", f"loading.max_strain={max_strain}", "--set", "output.vtk=false", "--set", "output.plot=false"]
+               "--set", f"loading.max_strain={1.3 * max_strain:.6g}", "--set", "output.vtk=false", "--set", "output.plot=false"]
         if a.threads:
             cmd += ["--threads", str(a.threads)]
         for s in a.set:
