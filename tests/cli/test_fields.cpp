@@ -198,6 +198,13 @@ class SmallRun : public ::testing::Test {
     std::snprintf(name, sizeof name, "frame_%06d.vtu", step);
     return dir_ / "run" / "vtk" / "frames" / name;
   }
+  // The run may end before --max-steps (fracture): the last frame it wrote.
+  static fs::path last_frame() {
+    fs::path last;
+    for (const auto& f : fs::directory_iterator(dir_ / "run" / "vtk" / "frames"))
+      if (last.empty() || f.path().filename() > last.filename()) last = f.path();
+    return last;
+  }
   static inline fs::path dir_;
 };
 }  // namespace
@@ -206,9 +213,9 @@ TEST_F(SmallRun, FieldsFromTheFirstFrameReproduceTheRunsOwnFields) {
   // The run's frames use each element's original bonds against the initial state; with REF = the
   // first frame (every bond intact) the cages and the sums are the same, so the values agree to round-off.
   const fs::path out = dir_ / "fields.vtu";
-  const Result r = run_demcp("fields " + frame(0).string() + " " + frame(300).string() + " --out " + out.string());
+  const Result r = run_demcp("fields " + frame(0).string() + " " + last_frame().string() + " --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  const demcp::VtuData run = demcp::read_vtu(frame(300)), mine = demcp::read_vtu(out);
+  const demcp::VtuData run = demcp::read_vtu(last_frame()), mine = demcp::read_vtu(out);
   ASSERT_EQ(run.n_points, mine.n_points);
   double shear_max = 0;
   for (const std::string name : {"d2min", "d2min_affine", "shear_strain", "volumetric_strain", "green_lagrange_strain"}) {
@@ -235,12 +242,12 @@ TEST_F(SmallRun, PlottingScriptsWritePngs) {
   if (run_shell("/usr/bin/python3 -c 'import matplotlib, numpy'").code != 0) GTEST_SKIP() << "no matplotlib/numpy";
   for (const std::string f : {"d2min", "shear_strain"}) {
     const fs::path png = figures / (f + ".png");
-    const Result r = run_shell(py + "/plot_cross_section.py " + frame(300).string() + " --field " + f + " --axis x --out " +
+    const Result r = run_shell(py + "/plot_cross_section.py " + last_frame().string() + " --field " + f + " --axis x --out " +
                                png.string());
     EXPECT_EQ(r.code, 0) << r.output;
     EXPECT_GT(fs::exists(png) ? fs::file_size(png) : 0, 1000u) << png;
   }
-  const Result bad = run_shell(py + "/plot_cross_section.py " + frame(300).string() + " --field nonsense --out " +
+  const Result bad = run_shell(py + "/plot_cross_section.py " + last_frame().string() + " --field nonsense --out " +
                                (figures / "bad.png").string());
   EXPECT_EQ(bad.code, 2) << bad.output;
   const Result all = run_shell(py + "/plot_paper_figures.py " + results.string() + " --out " + figures.string());
