@@ -79,7 +79,7 @@ TEST(Anisotropy, T5_RelaxationOnRandomPacking) {
   for (double beta : {-2.5, 3.75}) {
     const Config c = cubic_harmonic_config(kSmallCell, beta);
     const Assembly a = build_assembly(c);
-    const ElasticReport r = measure_elastic(a.system, probe_settings(c), c.get_real("dynamics.safety_factor"));
+    const ElasticReport r = measure_elastic(a.system, probe_settings(c));
     const Mat6 affine = bond_network_affine_stiffness(a.system);
     // The probe's unrelaxed stress is the affine sum (central differences leave O(h^2) = 1e-10).
     EXPECT_LT((r.C_unrelaxed - affine).norm(), 1e-6 * affine.norm());

@@ -33,10 +33,9 @@ TEST(DogboneModulus, MatchesPeriodicProbeWithinTenPercent) {
   // The periodic probe on a cube of the same packing. Cells of 850 elements come out 8 % stiffer
   // (periodic images constrain the non-affine relaxation); 2 850 and 6 800 elements agree within 1 %.
   Assembly cell = build_assembly(default_config(with({"specimen.shape=periodic", "specimen.size=[3.6e-3,3.6e-3,3.6e-3]"})));
-  scale_inertia_to_timestep(cell.system, cell.system.dt, 0.5);
   ProbeSettings ps;
   ps.relax_tolerance = 1e-6;
-  ps.max_relax_steps = 30000;
+  ps.max_iterations = 30000;
   const StiffnessMeasurement m = measure_stiffness(cell.system, ps);
   const Isotropic iso = isotropic_projection(m.C);
   const double E_probe = 9 * iso.K * iso.G / (3 * iso.K + iso.G);
@@ -78,7 +77,7 @@ TEST(DogboneModulus, MatchesPeriodicProbeWithinTenPercent) {
   // Slope over the steady part of the loading (after the ramp).
   const double E_run = youngs_modulus(strain, stress, 1.0);
   const double E_core = youngs_modulus(strain, core_stress, 1.0);
-  std::cout << "probe relaxation: up to " << m.max_relax_steps_used << " steps, residual " << m.worst_residual
+  std::cout << "probe relaxation: up to " << m.max_iterations_used << " iterations, residual " << m.worst_residual
             << ", unrelaxed E share " << m.C_unrelaxed(2, 2) / m.C(2, 2) << "\n";
   std::cout << "elements " << s.elements.size() << ", probe E " << E_probe / 1e9 << " GPa (K " << iso.K / 1e9
             << ", G " << iso.G / 1e9 << "), gauge core E " << E_core / 1e9 << " GPa, whole dog-bone E "

@@ -76,7 +76,7 @@ TEST(ManyBodyFit, DISABLED_CopperPolycrystalInsideHashinShtrikmanBounds) {
   overrides.push_back("grains.count=100");
   const Config c = probe_config(default_config(overrides), 8000);
   const Assembly a = build_assembly(c);
-  const ElasticReport r = measure_elastic(a.system, probe_settings(c), c.get_real("dynamics.safety_factor"));
+  const ElasticReport r = measure_elastic(a.system, probe_settings(c));
   std::printf("Cu polycrystal: %zu elements, 100 grains, K %.2f GPa, G %.2f GPa (HS %.2f-%.2f), residual %.3g\n",
               r.elements, r.iso.K * 1e-9, r.iso.G * 1e-9, 45.96, 49.45, r.crystal.residual);
   EXPECT_NEAR(r.iso.K, 137.07e9, 0.02 * 137.07e9);

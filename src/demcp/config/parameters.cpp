@@ -274,10 +274,10 @@ const std::vector<ParamSpec>& parameter_table() {
        .doc = "Amplitude h of the ±h affine strains of the elastic probe (THEORY.md §4)."},
       {.key = "elastic.relax_tolerance", .type = real, .default_value = "1e-8", .min = 0,
        .min_exclusive = true,
-       .doc = "The elastic probe relaxes each strained state until the unbalanced-force ratio is "
-              "below this."},
-      {.key = "elastic.max_relax_steps", .type = integer, .default_value = "20000", .min = 1,
-       .doc = "Most time steps of relaxation per strained state of the elastic probe."},
+       .doc = "The elastic probe relaxes each strained state (static conjugate-gradient solve) until "
+              "the unbalanced-force ratio is below this."},
+      {.key = "elastic.max_iterations", .type = integer, .default_value = "20000", .min = 1,
+       .doc = "Most conjugate-gradient iterations per strained state of the elastic probe."},
   };
   return table;
 }

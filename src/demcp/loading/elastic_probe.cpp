@@ -5,10 +5,8 @@
 #include <array>
 #include <cmath>
 
-#include "demcp/backend/cpu.hpp"
-#include "demcp/bonds/network.hpp"
-#include "demcp/bonds/parallel_bond.hpp"
 #include "demcp/dynamics/step.hpp"
+#include "demcp/loading/linear_response.hpp"
 
 namespace demcp {
 
@@ -38,30 +36,13 @@ Mat3 voigt_strain(int component, double h) {
 
 namespace {
 Vec6 voigt_stress(const Mat3& s) { return (Vec6() << s(0, 0), s(1, 1), s(2, 2), s(1, 2), s(0, 2), s(0, 1)).finished(); }
-
-double unbalanced_ratio(const System& s) {
-  return s.measures.mean_bond_force > 0 ? s.measures.mean_unbalanced_force / s.measures.mean_bond_force : 0.0;
-}
 }  // namespace
 
 void scale_inertia_to_timestep(System& s, double dt, double safety) {
-  // Per-element stiffness sums as in critical_timestep, then m_i >= 2 K_i (dt/safety)^2 / 2.
+  // m_i >= 2 K_i (dt/safety)^2 / 2 with the element stiffness sums of the critical step.
+  const ElementStiffness K = element_stiffness(s);
+  const std::vector<double>&k_tr = K.translation, &k_rot = K.rotation;
   const Elements& e = s.elements;
-  const double mf = s.model.bond.moment_factor;
-  std::vector<double> k_tr(e.size(), 0.0), k_rot(e.size(), 0.0);
-  const Bonds& B = s.bonds;
-  for (std::uint32_t b = 0; b < B.size(); ++b) {
-    if (B.state[b] != BondState::intact) continue;
-    const BondSection sec = bond_section(B.radius[b]);
-    const double kn = B.kn[b] * sec.area, ks = B.ks[b] * sec.area;
-    const double gap = bond_branch(s, b).norm() - e.radius[B.i[b]] - e.radius[B.j[b]];
-    for (std::uint32_t el : {B.i[b], B.j[b]}) {
-      const double arm = e.radius[el] + 0.5 * gap;
-      k_tr[el] += std::max(kn, ks);
-      k_rot[el] += ks * arm * arm + mf * std::max(B.kn[b] * sec.inertia, B.ks[b] * sec.polar);
-    }
-  }
-  cpu::add_manybody_stiffness(s, k_tr);
   const double step = dt / safety;
   for (std::size_t el = 0; el < e.size(); ++el) {
     // Δt_c = √2 √(m/K) >= step  <=>  m >= K step² / 2
@@ -73,16 +54,17 @@ void scale_inertia_to_timestep(System& s, double dt, double safety) {
 }
 
 StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSettings& settings) {
-  // The 12 strained states are independent: small cells relax them in parallel, one per thread
-  // (each on its own copy, so the bits do not depend on the thread count); large cells run them in
+  // The 12 strained states are independent: small cells solve them in parallel, one per thread
+  // (each on its own copy, so the bits do not depend on the thread count); large cells solve them in
   // turn with every stage parallel inside.
   struct State {
     Vec6 affine, relaxed;
-    int steps;
+    int iterations;
     double residual;
   };
   std::array<State, 12> states;
   const bool parallel_states = reference.elements.size() <= 4096;
+  const StaticSettings solver{.tolerance = settings.relax_tolerance, .max_iterations = settings.max_iterations};
 #pragma omp parallel for schedule(dynamic) if (parallel_states)
   for (int k = 0; k < 12; ++k) {
     const int J = k / 2;
@@ -97,18 +79,13 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
     s.cell.H = F * s.cell.H;
     evaluate_forces(s, true);
     states[k].affine = voigt_stress(love_weber_stress(s));
-    int steps = 0;
-    while (unbalanced_ratio(s) > settings.relax_tolerance && steps < settings.max_relax_steps) {
-      for (int n = 0; n < 49; ++n) step(s, false);
-      step(s, true);
-      steps += 50;
-    }
-    states[k].steps = steps;
-    states[k].residual = unbalanced_ratio(s);
+    const StaticResult relaxed = solve_static(s, solver);
+    states[k].iterations = relaxed.iterations;
+    states[k].residual = relaxed.residual;
     states[k].relaxed = voigt_stress(love_weber_stress(s));
   }
   StiffnessMeasurement out;
-  out.max_relax_steps_used = 0;
+  out.max_iterations_used = 0;
   out.worst_residual = 0;
   Mat6 C, C0;
   for (int J = 0; J < 6; ++J) {
@@ -116,7 +93,7 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
     C.col(J) = (plus.relaxed - minus.relaxed) / (2.0 * settings.strain);
     C0.col(J) = (plus.affine - minus.affine) / (2.0 * settings.strain);
     for (const State* st : {&plus, &minus}) {
-      out.max_relax_steps_used = std::max(out.max_relax_steps_used, st->steps);
+      out.max_iterations_used = std::max(out.max_iterations_used, st->iterations);
       out.worst_residual = std::max(out.worst_residual, st->residual);
     }
   }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The elastic probe (MODEL.md §7, THEORY.md §4): a periodic cell, ±h affine strain in each of the six
-// Voigt components, relaxation, Love–Weber stress, central differences give the 6×6 stiffness C.
+// Voigt components, static relaxation (conjugate gradient, loading/linear_response.hpp), Love–Weber
+// stress, central differences give the 6×6 stiffness C.
 #pragma once
 #include "demcp/core/math.hpp"
 #include "demcp/dynamics/system.hpp"
@@ -17,14 +18,14 @@ Mat3 voigt_strain(int component, double h);
 struct ProbeSettings {
   double strain = 1e-5;
   double relax_tolerance = 1e-8;  // stop when mean unbalanced force / mean bond force is below this
-  int max_relax_steps = 20000;
+  int max_iterations = 20000;     // conjugate-gradient iterations per strained state
 };
 
 struct StiffnessMeasurement {
   Mat6 C;             // relaxed, symmetrised (Pa)
   Mat6 C_unrelaxed;   // affine (Born) part, before relaxation
   double asymmetry;   // ||C - Cᵀ|| / ||C|| before symmetrisation
-  int max_relax_steps_used;
+  int max_iterations_used;  // most conjugate-gradient iterations over the 12 strained states
   double worst_residual;  // largest final unbalanced-force ratio over the 12 relaxations
 };
 
@@ -32,8 +33,9 @@ struct StiffnessMeasurement {
 // during the probe.
 StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSettings& settings);
 
-// Scales element inertia up so every element's own critical step is at least dt / safety: a static
-// problem's answer does not depend on mass, and equal local steps relax it fastest (THEORY.md §6).
+// Scales element inertia up so every element's own critical step is at least dt / safety: a
+// quasi-static problem's answer does not depend on mass, and equal local steps relax it fastest
+// (THEORY.md §6).
 void scale_inertia_to_timestep(System& s, double dt, double safety);
 
 }  // namespace demcp

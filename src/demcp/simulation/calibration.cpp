@@ -45,30 +45,14 @@ ProbeSettings probe_settings(const Config& config) {
   ProbeSettings p;
   p.strain = config.get_real("elastic.strain");
   p.relax_tolerance = config.get_real("elastic.relax_tolerance");
-  p.max_relax_steps = static_cast<int>(config.get_int("elastic.max_relax_steps"));
+  p.max_iterations = static_cast<int>(config.get_int("elastic.max_iterations"));
   return p;
 }
 
-void equalise_local_timesteps(System& s, double safety) {
-  // scale_inertia_to_timestep only raises inertia to its floor m_i = K_i (dt/safety)^2 / 2; starting
-  // from (almost) zero inertia every bonded element lands exactly on its floor.
-  constexpr double tiny_inverse = std::numeric_limits<double>::max();
-  const std::vector<double> inv_mass = s.elements.inv_mass, inv_inertia = s.elements.inv_inertia;
-  std::fill(s.elements.inv_mass.begin(), s.elements.inv_mass.end(), tiny_inverse);
-  std::fill(s.elements.inv_inertia.begin(), s.elements.inv_inertia.end(), tiny_inverse);
-  scale_inertia_to_timestep(s, s.dt, safety);
-  for (std::size_t e = 0; e < s.elements.size(); ++e) {
-    if (s.elements.inv_mass[e] == tiny_inverse) s.elements.inv_mass[e] = inv_mass[e];
-    if (s.elements.inv_inertia[e] == tiny_inverse) s.elements.inv_inertia[e] = inv_inertia[e];
-  }
-}
-
-ElasticReport measure_elastic(const System& reference, const ProbeSettings& settings, double safety) {
+ElasticReport measure_elastic(const System& reference, const ProbeSettings& settings) {
   if (!reference.cell.periodic)
     throw InputError("key 'specimen.shape': the elastic probe needs a periodic cell (specimen.shape: periodic)");
-  System s = reference;
-  equalise_local_timesteps(s, safety);
-  const StiffnessMeasurement m = measure_stiffness(s, settings);
+  const StiffnessMeasurement m = measure_stiffness(reference, settings);
   const Mat3 g = reference.model.grain_g.empty() ? Mat3::Identity() : reference.model.grain_g.front();
   ElasticReport r;
   r.C_sample = m.C;
@@ -77,7 +61,7 @@ ElasticReport measure_elastic(const System& reference, const ProbeSettings& sett
   r.crystal = fit_cubic(rotate_voigt_stiffness(m.C, g));
   r.iso = isotropic_projection(m.C);
   r.asymmetry = m.asymmetry;
-  r.relax_steps = m.max_relax_steps_used;
+  r.relax_iterations = m.max_iterations_used;
   r.relax_residual = m.worst_residual;
   r.born_min_eigenvalue =
       Eigen::SelfAdjointEigenSolver<Mat6>(mandel_form(m.C), Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
@@ -89,7 +73,7 @@ ElasticReport measure_elastic(const System& reference, const ProbeSettings& sett
 ElasticReport elastic_report(const Config& config, bool with_stability) {
   const Config c = probe_config(config);
   const Assembly a = build_assembly(c);
-  ElasticReport r = measure_elastic(a.system, probe_settings(c), c.get_real("dynamics.safety_factor"));
+  ElasticReport r = measure_elastic(a.system, probe_settings(c));
   if (with_stability) r.stability = check_stability(a.system);
   return r;
 }
@@ -129,7 +113,7 @@ std::string stiffness_json(const ElasticReport& r) {
       {"K_Pa", r.iso.K},
       {"G_Pa", r.iso.G},
       {"C_unrelaxed_voigt_Pa", matrix_json(r.C_unrelaxed)},
-      {"relax_steps", r.relax_steps},
+      {"relax_iterations", r.relax_iterations},
       {"relax_residual", r.relax_residual},
       {"born_min_eigenvalue_Pa", r.born_min_eigenvalue},
       {"stability", stability_json(r.stability)},
@@ -561,7 +545,7 @@ FitResult fit_pair_model(const CubicTarget& target, const Config& base, const Fi
       break;
     const double modulus = predicted.scale;
     const PairModel p = pair_family(axes, std::exp(x[0]), modulus, std::exp(x[1]));
-    const ElasticReport r = measure_elastic(apply_pair_model(assembly.system, p, safety), settings, safety);
+    const ElasticReport r = measure_elastic(apply_pair_model(assembly.system, p, safety), settings);
     const CubicTarget measured{r.crystal.C11, r.crystal.C12, r.crystal.C44};
     const CubicTarget affine{modulus * unit_affine.C11, modulus * unit_affine.C12, modulus * unit_affine.C44};
     result.iterations.push_back({p, affine, measured});
@@ -646,7 +630,7 @@ DomainMap domain_map(const Config& base, const DomainOptions& options) {
     }
   for (const DomainSample& d : options.probes) {
     const PairModel p = pair_family(d.axes, d.aspect, modulus, d.stiffness_ratio);
-    const ElasticReport r = measure_elastic(apply_pair_model(assembly.system, p, safety), probe_settings(c), safety);
+    const ElasticReport r = measure_elastic(apply_pair_model(assembly.system, p, safety), probe_settings(c));
     add(d.axes, d.aspect, d.stiffness_ratio, true, rotate_voigt_stiffness(r.C_sample, g));
   }
   return map;

@@ -28,7 +28,7 @@ struct ElasticReport {
   CubicFit crystal;  // cubic fit of C_sample rotated into grain 0's crystal frame
   Isotropic iso;     // isotropic projection of C_sample (polycrystals)
   double asymmetry;  // ||C - C^T|| / ||C|| before symmetrisation
-  int relax_steps;   // most relaxation steps over the 12 strained states
+  int relax_iterations;   // most conjugate-gradient iterations over the 12 strained states
   double relax_residual;  // largest final unbalanced-force ratio
   double born_min_eigenvalue;  // smallest eigenvalue of C_sample's Mandel form (Pa): > 0 is Born-stable
   std::optional<StabilityReport> stability;  // the Hessian check of the cell, when asked for
@@ -44,13 +44,8 @@ Config probe_config(const Config& config, int probe_elements = kProbeElements);
 // The probe settings of the elastic.* keys.
 ProbeSettings probe_settings(const Config& config);
 
-// Gives every element the same local critical step (THEORY.md §6: the static answer does not depend
-// on inertia, and equal local steps relax it fastest): mass and inertia set so that dt = safety x the
-// element's own critical step. Elements without bonds keep their inertia.
-void equalise_local_timesteps(System& s, double safety);
-
-// C of a periodic system at rest: equal local steps, then the probe; `reference` is not changed.
-ElasticReport measure_elastic(const System& reference, const ProbeSettings& settings, double safety);
+// C of a periodic system at rest by the probe; `reference` is not changed.
+ElasticReport measure_elastic(const System& reference, const ProbeSettings& settings);
 
 // build_assembly(probe_config(config)) and measure_elastic with the elastic.* settings; with
 // check_stability, also the stability check of the cell at rest (`demcp elastic --check-stability`).
@@ -61,7 +56,7 @@ ElasticReport elastic_report(const Config& config, bool check_stability = false)
 bool stable(const ElasticReport& report);
 
 // stiffness.json (INTERFACE.md): C_voigt_Pa, C11_Pa, C12_Pa, C44_Pa, zener, asymmetry,
-// cubic_residual, K_Pa, G_Pa, plus relax_steps, elements, bonds, born_min_eigenvalue_Pa and, when
+// cubic_residual, K_Pa, G_Pa, plus relax_iterations, elements, bonds, born_min_eigenvalue_Pa and, when
 // checked, stability (Hessian extremes and the verdict).
 std::string stiffness_json(const ElasticReport& report);
 

@@ -59,7 +59,7 @@ ManyBodyFitCell manybody_fit_cell(const Config& base) {
   ManyBodyFitCell cell{build_assembly(c).system, {}, probe_settings(c), c.get_real("dynamics.safety_factor")};
   cell.paired.model.manybody = ManyBodyModel{};
   cpu::refresh_manybody(cell.paired);
-  cell.pair_alone = measure_elastic(cell.paired, cell.settings, cell.safety);
+  cell.pair_alone = measure_elastic(cell.paired, cell.settings);
   return cell;
 }
 
@@ -105,7 +105,7 @@ FitResult fit_manybody_model(const CubicTarget& target, const ManyBodyFitCell& c
   double best = INFINITY;
   for (int probe = 0; probe <= options.probe_iterations; ++probe) {
     const ManyBodyModel term = local_strain_term(delta);
-    const ElasticReport r = measure_elastic(with_term(term), settings, safety);
+    const ElasticReport r = measure_elastic(with_term(term), settings);
     const CubicTarget measured{r.crystal.C11, r.crystal.C12, r.crystal.C44};
     result.iterations.push_back({pair_part, {}, measured, constants(delta)});
     const std::array<double, 3> error = relative_errors(measured, target);

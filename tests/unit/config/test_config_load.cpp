@@ -77,7 +77,7 @@ TEST_F(ConfigFiles, DefaultsAreFilledIn) {
   EXPECT_TRUE(config.get_bool("bonds.reform"));
   EXPECT_FALSE(config.get_bool("bonds.rewiring"));
   EXPECT_EQ(config.get_string("anisotropy.normal.axes"), "100");
-  EXPECT_EQ(config.get_int("elastic.max_relax_steps"), 20000);
+  EXPECT_EQ(config.get_int("elastic.max_iterations"), 20000);
   EXPECT_FALSE(config.is_set_by_user("seed"));
   EXPECT_EQ(config.origin("seed").where(), "default");
 }

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+// The linear response of a system about its current state, matrix-free: Hessian-vector products
+// from central differences of the engine's own forces (every force law the time step runs, with the
+// bonds' incremental history restored before each evaluation), and a static solver on them.
+// Used by the stability check (Lanczos) and the elastic probe (conjugate gradient).
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "demcp/dynamics/system.hpp"
+
+namespace demcp {
+
+using DofVector = Eigen::VectorXd;  // 6 unknowns per free element
+
+// Free elements in index order; the unknowns are 6 per free element (translation, rotation).
+std::vector<std::uint32_t> free_elements(const System& s);
+
+// Per-element sums of bond (and many-body) stiffness, translation (N/m) and rotation (N m/rad):
+// the diagonal bound of the critical time step, also the Jacobi preconditioner of the static solve.
+struct ElementStiffness {
+  std::vector<double> translation, rotation;
+};
+ElementStiffness element_stiffness(const System& s);
+
+// A·v = S H S v with H = −∂(f, t)/∂(x, θ) over the free elements and S a diagonal scaling (6 per
+// free element): S = M^-1/2 gives the mass-weighted Hessian, S = diag(K)^-1/2 the Jacobi-
+// preconditioned one. Central differences on a scratch copy with damping and failure off.
+class HessianProduct {
+ public:
+  // `displacement`: the largest element displacement (or rotation × radius) of a product, in mean radii.
+  HessianProduct(const System& s, DofVector scale, double displacement);
+
+  const std::vector<std::uint32_t>& free() const { return free_; }
+  const DofVector& scale() const { return scale_; }
+  Eigen::Index size() const { return scale_.size(); }
+
+  void apply(const DofVector& v, DofVector& out);
+
+ private:
+  void forces(const DofVector& v, double h, DofVector& out);  // S (f, t) at q = h S v
+
+  System reference_, work_;
+  std::vector<std::uint32_t> free_;
+  DofVector scale_, plus_;
+  double length_ = 0;
+};
+
+// Orthonormal zero-energy modes in the scaled coordinates, present only when nothing is held: the 3
+// rigid translations (and, for an open body, the 3 rigid rotations).
+std::vector<DofVector> rigid_modes(const System& s, const HessianProduct& A);
+void project_out(const std::vector<DofVector>& basis, DofVector& w);
+
+struct StaticSettings {
+  double tolerance = 1e-8;    // stop at mean unbalanced force / mean bond force below this
+  int max_iterations = 20000;  // conjugate-gradient iterations per solve, all passes together
+  double displacement = 1e-6;  // the Hessian-vector products' perturbation, in mean radii
+};
+
+struct StaticResult {
+  int iterations;   // conjugate-gradient iterations (each one Hessian-vector product, two force evaluations)
+  double residual;  // final mean unbalanced force / mean bond force
+};
+
+// Moves the free elements of `s` (velocities zeroed) to the equilibrium of its forces linearised about
+// the current state: Jacobi-preconditioned conjugate gradient on H u = f, rigid modes projected out,
+// then u applied as one increment (the bonds' history updated as a time step would). Newton passes
+// repeat this on the remaining force until the residual is below the tolerance (the linearisation is
+// exact to O(u²), so one pass does at small strain). Fixed operation order: the same bits for any
+// thread count. Grips and other held elements stay where they are.
+StaticResult solve_static(System& s, const StaticSettings& settings);
+
+}  // namespace demcp
