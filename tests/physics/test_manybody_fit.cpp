@@ -66,9 +66,10 @@ TEST(ManyBodyFit, RepresentativeMetalsWithinTwoPercent) {
 // Every metal of the table: about 30 s each on one core (scripts/fit_all_materials.sh runs it).
 TEST(ManyBodyFit, DISABLED_EveryMetalOfTheTableWithinTwoPercent) { expect_metals_fitted({}); }
 
-// Not yet met, so not run by default: with 12 elements per grain (the 1200-element cell) G is 51.5 GPa,
-// above G_HS+ (the grains are too coarse to relax as a continuum polycrystal does), and cells fine
-// enough for the bound take tens of CPU minutes today (issue #4).
+// Not yet met, so not run by default (issue #4): with 12 elements per grain (the 1200-element cell) G is
+// 51.5 GPa, above G_HS+ (the grains are too coarse to relax as a continuum polycrystal does). With the
+// static probe the 8000-element cell (80 per grain, seed 1) runs in about 7 minutes on one loaded core,
+// fit included: G 48.59 GPa is inside the bounds but K 129.8 GPa is 5.3 % below the crystal's.
 TEST(ManyBodyFit, DISABLED_CopperPolycrystalInsideHashinShtrikmanBounds) {
   const FitResult& fit = copper_fit();
   ASSERT_TRUE(fit.reachable) << fit.reason;
