@@ -66,9 +66,10 @@ TEST(ManyBodyFit, RepresentativeMetalsWithinTwoPercent) {
 // Every metal of the table: about 30 s each on one core (scripts/fit_all_materials.sh runs it).
 TEST(ManyBodyFit, DISABLED_EveryMetalOfTheTableWithinTwoPercent) { expect_metals_fitted({}); }
 
-// Not yet met, so not run by default: with 12 elements per grain (the 1200-element cell) G is 51.5 GPa,
-// above G_HS+ (the grains are too coarse to relax as a continuum polycrystal does), and cells fine
-// enough for the bound take tens of CPU minutes today (issue #4).
+// Not yet met, so not run by default (issue #4): with 12 elements per grain (the 1200-element cell) G is
+// 51.5 GPa, above G_HS+ (the grains are too coarse to relax as a continuum polycrystal does). With the
+// static probe the 8000-element cell (80 per grain, seed 1) runs in about 7 minutes on one loaded core,
+// fit included: G 48.59 GPa is inside the bounds but K 129.8 GPa is 5.3 % below the crystal's.
 TEST(ManyBodyFit, DISABLED_CopperPolycrystalInsideHashinShtrikmanBounds) {
   const FitResult& fit = copper_fit();
   ASSERT_TRUE(fit.reachable) << fit.reason;
@@ -76,7 +77,7 @@ TEST(ManyBodyFit, DISABLED_CopperPolycrystalInsideHashinShtrikmanBounds) {
   overrides.push_back("grains.count=100");
   const Config c = probe_config(default_config(overrides), 8000);
   const Assembly a = build_assembly(c);
-  const ElasticReport r = measure_elastic(a.system, probe_settings(c), c.get_real("dynamics.safety_factor"));
+  const ElasticReport r = measure_elastic(a.system, probe_settings(c));
   std::printf("Cu polycrystal: %zu elements, 100 grains, K %.2f GPa, G %.2f GPa (HS %.2f-%.2f), residual %.3g\n",
               r.elements, r.iso.K * 1e-9, r.iso.G * 1e-9, 45.96, 49.45, r.crystal.residual);
   EXPECT_NEAR(r.iso.K, 137.07e9, 0.02 * 137.07e9);
