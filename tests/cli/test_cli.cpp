@@ -98,6 +98,20 @@ TEST(Cli, BuiltInDefaultIsExamplesDefaultYaml) {
   EXPECT_EQ(demcp::config_hash(builtin), demcp::config_hash(file));
 }
 
+TEST(Cli, EveryExampleConfigRuns) {
+  // examples/ is documented as runnable as it is: each config validates, assembles and steps.
+  int count = 0;
+  for (const auto& f : fs::recursive_directory_iterator(source_dir() / "examples")) {
+    if (f.path().extension() != ".yaml") continue;
+    ++count;
+    const fs::path d = scratch("example_" + f.path().stem().string());
+    const Result r = run("run " + f.path().string() + " --quiet --max-steps 20 --set output.vtk=false"
+                         " --set output.plot=false --out " + (d / "run").string());
+    EXPECT_EQ(r.code, 0) << f.path() << "\n" << r.output;
+  }
+  EXPECT_GE(count, 9);
+}
+
 namespace {
 // Runs `common` on 1 and on 2 threads and expects the same CSV, bit for bit; returns the 2-thread summary.
 std::string expect_same_bits_on_one_and_two_threads(const std::string& name, const std::string& common) {
