@@ -4,8 +4,8 @@
 # vs achieved, relative errors and, for the unreachable ones, the reason.
 #   pair:     `demcp fit --model pair`, all 39 materials (about 20-30 minutes on one core); runs the
 #             disabled test Anisotropy.DISABLED_FitAllMaterials of tests/physics/test_anisotropy.cpp.
-#   manybody: `demcp fit --model manybody`, every metal (about 30 s each on one core), with the stability
-#             check's lambda_min/lambda_max; runs ManyBodyFit.DISABLED_EveryMetalOfTheTableWithinTwoPercent
+#   manybody: `demcp fit --model manybody`, every metal (about 10-20 s each on one core), with the stability
+#             check's lambda_min/lambda_max; runs ManyBodyFit.EveryMetalOfTheTableWithinTwoPercent
 #             of tests/physics/test_manybody_fit.cpp.
 # Usage: scripts/fit_all_materials.sh [pair|manybody] [BUILD_DIR]   (default: pair, build)
 set -euo pipefail
@@ -14,7 +14,7 @@ model="${1:-pair}"
 build="${2:-$root/build}"
 case "$model" in
   pair) target=test_anisotropy; filter='Anisotropy.DISABLED_FitAllMaterials' ;;
-  manybody) target=test_manybody_fit; filter='ManyBodyFit.DISABLED_EveryMetalOfTheTableWithinTwoPercent' ;;
+  manybody) target=test_manybody_fit; filter='ManyBodyFit.EveryMetalOfTheTableWithinTwoPercent' ;;
   *) echo "fit_all_materials.sh: model must be pair or manybody, not '$model'" >&2; exit 2 ;;
 esac
 bin="$build/tests/$target"

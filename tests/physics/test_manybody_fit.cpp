@@ -58,13 +58,9 @@ void expect_metals_fitted(const std::vector<std::string>& ids) {
 
 }  // namespace
 
-TEST(ManyBodyFit, RepresentativeMetalsWithinTwoPercent) {
-  // fcc and bcc, Zener ratio 1.0 (W) to 3.2 (Cu), Cauchy ratio C12/C44 up to 3.7 (Au).
-  expect_metals_fitted({"cu", "ni", "al", "au", "fe", "w"});
-}
-
-// Every metal of the table: about 30 s each on one core (scripts/fit_all_materials.sh runs it).
-TEST(ManyBodyFit, DISABLED_EveryMetalOfTheTableWithinTwoPercent) { expect_metals_fitted({}); }
+// Every metal of the reference table (28: fcc, bcc, B2 and alloys; Zener ratio 0.7 to 8.4, Cauchy
+// ratio C12/C44 up to 4.7), each fitted to 2 % and stable: about 3 minutes on 2 cores with the static probe.
+TEST(ManyBodyFit, EveryMetalOfTheTableWithinTwoPercent) { expect_metals_fitted({}); }
 
 // Not yet met, so not run by default (issue #4): with 12 elements per grain (the 1200-element cell) G is
 // 51.5 GPa, above G_HS+ (the grains are too coarse to relax as a continuum polycrystal does). With the
