@@ -43,8 +43,9 @@ void evaluate_bonds(System& s) {
   Vec3 *const force_j = B.force_j.data(), *const torque_i = B.torque_i.data(), *const torque_j = B.torque_j.data();
   std::uint8_t* const failing = B.failing.data();
   const auto n = static_cast<std::ptrdiff_t>(B.size());
-  // A branch-free body over all bonds, intact or not (a failed bond's history is kept and its outputs
-  // are zero): no mispredicted branches, and the body is ready for a vectorising compiler.
+  // One body for all bonds, intact or not: a failed bond's history is kept and its outputs are zero.
+  // (GCC still does not vectorise this loop: the Eigen temporaries and these selects keep it scalar;
+  // docs/performance.md, proposal 3.)
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::ptrdiff_t b = 0; b < n; ++b) {
     const bool intact = state[b] == BondState::intact;

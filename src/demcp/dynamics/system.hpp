@@ -20,6 +20,9 @@ struct StepMeasures {
   Vec3 grip_force_top = Vec3::Zero();
   double mean_unbalanced_force = 0;  // over free elements (N)
   double mean_bond_force = 0;        // over intact bonds (N)
+
+  // The quasi-static measure (MODEL.md §6): mean unbalanced force over mean bond force.
+  double unbalanced_ratio() const { return mean_bond_force > 0 ? mean_unbalanced_force / mean_bond_force : 0.0; }
 };
 
 // Precomputed data and scratch of the many-body term (THEORY.md §2.3), empty when it is off.

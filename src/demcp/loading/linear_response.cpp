@@ -142,8 +142,6 @@ void project_out(const std::vector<DofVector>& basis, DofVector& w) {
 
 namespace {
 
-double mean_bond_force(const System& s) { return s.measures.mean_bond_force; }
-
 // Mean unbalanced force / mean bond force of a residual r = S f in scaled coordinates.
 double residual_ratio(const DofVector& r, const HessianProduct& A, double bond_force) {
   const std::vector<std::uint32_t>& free = A.free();
@@ -158,10 +156,6 @@ double residual_ratio(const DofVector& r, const HessianProduct& A, double bond_f
     sum += f.norm();
   }
   return sum / static_cast<double>(free.size()) / bond_force;
-}
-
-double unbalanced_ratio(const System& s) {
-  return mean_bond_force(s) > 0 ? s.measures.mean_unbalanced_force / mean_bond_force(s) : 0.0;
 }
 
 }  // namespace
@@ -180,7 +174,7 @@ StaticResult solve_static(System& s, const StaticSettings& settings) {
     scale.segment<3>(6 * k).setConstant(kt > 0 ? 1.0 / std::sqrt(kt) : 0.0);
     scale.segment<3>(6 * k + 3).setConstant(kr > 0 ? 1.0 / std::sqrt(kr) : 0.0);
   }
-  StaticResult result{0, unbalanced_ratio(s)};
+  StaticResult result{0, s.measures.unbalanced_ratio()};
   constexpr int max_passes = 8;
   DofVector y, r, p, Ap;
   for (int pass = 0; pass < max_passes && result.residual > settings.tolerance &&
@@ -188,7 +182,7 @@ StaticResult solve_static(System& s, const StaticSettings& settings) {
        ++pass) {
     HessianProduct A(s, scale, settings.displacement);
     const std::vector<DofVector> rigid = rigid_modes(s, A);
-    const double bond_force = mean_bond_force(s);
+    const double bond_force = s.measures.mean_bond_force;
     r.resize(A.size());
     for (std::size_t k = 0; k < free.size(); ++k) {
       r.segment<3>(6 * k) = scale.segment<3>(6 * k).cwiseProduct(s.elements.force[free[k]]);
@@ -225,7 +219,7 @@ StaticResult solve_static(System& s, const StaticSettings& settings) {
     evaluate_forces(s, false);
     for (Vec3& w : s.elements.omega) w.setZero();
     evaluate_forces(s, true);
-    const double residual = unbalanced_ratio(s);
+    const double residual = s.measures.unbalanced_ratio();
     if (!(residual < result.residual)) {  // what is left (a mechanism's force, noise) no linear solve removes
       s = before;
       break;

@@ -292,8 +292,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
     const TensileReading r = read_tensile(s, rig);
     const double ke = cpu::kinetic_energy(s);
     if (!std::isfinite(r.stress) || !std::isfinite(ke)) check_finite(s);
-    const double ratio =
-        s.measures.mean_bond_force > 0 ? s.measures.mean_unbalanced_force / s.measures.mean_bond_force : 0.0;
+    const double ratio = s.measures.unbalanced_ratio();
     const BondCounters& c = s.counters;
     const double row[] = {static_cast<double>(s.step), s.time, r.strain, r.grip_strain, r.stress,
                           static_cast<double>(intact_bonds(s)),
