@@ -62,8 +62,8 @@ void BM_ParallelBondKernel(benchmark::State& state) {
   std::vector<ParallelBondInput> in(B.size());
   std::vector<ParallelBondOutput> out(B.size());
   for (std::uint32_t b = 0; b < B.size(); ++b) {
-    params[b] = {B.kn[b], B.ks[b], B.radius[b], 1.0, 1.0};
-    hist[b] = {B.rest_length[b], B.fn[b], B.fs[b], B.mt[b], B.mb[b], B.slip[b]};
+    params[b] = {B.kn[b], B.ks[b], bond_radius(s, b), 1.0, 1.0};
+    hist[b] = {B.rest_length[b], bond_normal_force(s, b), B.fs[b], B.mt[b], B.mb[b], B.slip[b]};
     // A small stretch and rotation increment, so every spring is loaded.
     in[b].branch = bond_branch(s, b) * (1.0 + 1e-6);
     in[b].branch_prev = B.branch_prev[b];

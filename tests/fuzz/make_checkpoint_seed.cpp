@@ -34,12 +34,10 @@ int main(int argc, char** argv) {
     b.gap0.push_back(0);
     b.kn.push_back(1e16);
     b.ks.push_back(5e15);
-    b.radius.push_back(5e-5);
     b.tensile_strength.push_back(1.5e9);
     b.shear_strength.push_back(1.5e9);
     b.rest_length.push_back(1e-4);
     b.branch_prev.push_back(Vec3(1e-4, 0, 0));
-    b.fn.push_back(0.25);
     b.fs.push_back(Vec3(0, 1e-3, 0));
     b.mt.push_back(1e-9);
     b.mb.push_back(Vec3(0, 0, 1e-9));

@@ -16,7 +16,7 @@ namespace {
 System fcc(double kn, double ks, double k2 = 0.0) {
   System s = fixtures::periodic_lattice(LatticeType::fcc, 4, k2 != 0.0);
   for (std::size_t b = 0; b < s.bonds.size(); ++b) {
-    const double area = bond_section(s.bonds.radius[b]).area;
+    const double area = bond_section(bond_radius(s, b)).area;
     const bool nn = bond_branch(s, static_cast<std::uint32_t>(b)).norm() < 0.8;
     s.bonds.kn[b] = (nn ? kn : k2) / area;
     s.bonds.ks[b] = (nn ? ks : 0.0) / area;

@@ -45,7 +45,7 @@ System disordered_fcc(int cells) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> kn(0.5, 1.5);
   for (std::size_t b = 0; b < s.bonds.size(); ++b) {
-    const double area = bond_section(s.bonds.radius[b]).area;
+    const double area = bond_section(bond_radius(s, b)).area;
     s.bonds.kn[b] = kn(rng) / area;
     s.bonds.ks[b] = 0.3 * s.bonds.kn[b];
   }

@@ -20,7 +20,7 @@ inline void set_unit_masses(System& s, double mass = 1.0) {
 // Sets every bond's force stiffnesses k_n = kn_area·A and k_s = ks_area·A to the given values.
 inline void set_force_stiffness(System& s, double kn, double ks) {
   for (std::size_t b = 0; b < s.bonds.size(); ++b) {
-    const double area = bond_section(s.bonds.radius[b]).area;
+    const double area = bond_section(bond_radius(s, b)).area;
     s.bonds.kn[b] = kn / area;
     s.bonds.ks[b] = ks / area;
   }

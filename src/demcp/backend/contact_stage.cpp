@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "demcp/backend/cpu.hpp"
+#include "demcp/backend/gather.hpp"
 #include "demcp/bonds/contact.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/neighbor/pair_search.hpp"
@@ -76,18 +77,9 @@ void evaluate_contacts(System& s) {
 
 void gather_contact_forces(System& s) {
   const ContactList& c = s.contacts;
-  Elements& e = s.elements;
-  const auto n = static_cast<std::ptrdiff_t>(e.size());
-#pragma omp parallel for schedule(static) if (n > 4096)
-  for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
-    const auto el = static_cast<std::size_t>(ei);
-    Vec3 f = Vec3::Zero();
-    for (std::uint32_t k = c.adjacency.offset[el]; k < c.adjacency.offset[el + 1]; ++k) {
-      const std::uint32_t entry = c.adjacency.entries[k];
-      f += (entry & 1u) ? c.force_j[entry >> 1] : Vec3(-c.force_j[entry >> 1]);
-    }
-    e.force[el] += f;
-  }
+  add_gathered_forces(s.elements, c.adjacency, [&](std::uint32_t, std::uint32_t entry) {
+    return (entry & 1u) ? c.force_j[entry >> 1] : Vec3(-c.force_j[entry >> 1]);
+  });
 }
 
 }  // namespace demcp::cpu

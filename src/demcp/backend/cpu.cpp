@@ -8,16 +8,17 @@
 namespace demcp::cpu {
 
 namespace {
-ParallelBondParams bond_params(const System& s, std::size_t b) {
-  return {s.bonds.kn[b], s.bonds.ks[b], s.bonds.radius[b], s.model.bond.moment_factor,
+ParallelBondParams bond_params(const System& s, std::uint32_t b) {
+  return {s.bonds.kn[b], s.bonds.ks[b], bond_radius(s, b), s.model.bond.moment_factor,
           s.model.bond.moment_contribution};
 }
 // Component-wise choice (not a ternary on vectors, which the compiler keeps as a branch).
 Vec3 select(bool keep_first, const Vec3& a, const Vec3& b) {
   return {keep_first ? a.x() : b.x(), keep_first ? a.y() : b.y(), keep_first ? a.z() : b.z()};
 }
-ParallelBondState bond_state(const Bonds& B, std::size_t b) {
-  return {B.rest_length[b], B.fn[b], B.fs[b], B.mt[b], B.mb[b], B.slip[b]};
+ParallelBondState bond_state(const System& s, std::uint32_t b) {
+  const Bonds& B = s.bonds;
+  return {B.rest_length[b], bond_normal_force(s, b), B.fs[b], B.mt[b], B.mb[b], B.slip[b]};
 }
 }  // namespace
 
@@ -27,6 +28,7 @@ void evaluate_bonds(System& s) {
   const double dt = s.dt;
   const StrengthRules rules = s.model.bond.rules;
   const double moment_factor = s.model.bond.moment_factor, beta = s.model.bond.moment_contribution;
+  const double radius_multiplier = s.model.bond.radius_multiplier;
   const Mat3 H = s.cell.periodic ? s.cell.H : Mat3::Zero();
   // Raw pointers, so the compiler sees that the stores below cannot move the arrays themselves.
   const Vec3 *const x = e.x.data(), *const omega = e.omega.data();
@@ -34,13 +36,13 @@ void evaluate_bonds(System& s) {
   const std::uint32_t *const bi_ = B.i.data(), *const bj_ = B.j.data();
   const std::array<std::int8_t, 3>* const image = B.image.data();
   const BondState* const state = B.state.data();
-  const double *const kn = B.kn.data(), *const ks = B.ks.data(), *const bond_radius = B.radius.data();
+  const double *const kn = B.kn.data(), *const ks = B.ks.data();
   const double *const rest_length = B.rest_length.data(), *const tensile = B.tensile_strength.data(),
                *const cohesion = B.shear_strength.data();
-  double *const fn = B.fn.data(), *const mt = B.mt.data();
+  double* const mt = B.mt.data();
   Vec3 *const fs = B.fs.data(), *const mb = B.mb.data(), *const slip = B.slip.data(),
        *const branch_prev = B.branch_prev.data();
-  Vec3 *const force_j = B.force_j.data(), *const torque_i = B.torque_i.data(), *const torque_j = B.torque_j.data();
+  Vec3 *const force_j = B.force_j.data(), *const torque_i = B.torque_i.data();
   std::uint8_t* const failing = B.failing.data();
   const auto n = static_cast<std::ptrdiff_t>(B.size());
   // One body for all bonds, intact or not: a failed bond's history is kept and its outputs are zero.
@@ -58,11 +60,11 @@ void evaluate_bonds(System& s) {
     in.dtheta_j = omega[j] * dt;
     in.radius_i = radius[i];
     in.radius_j = radius[j];
-    const ParallelBondParams p{kn[b], ks[b], bond_radius[b], moment_factor, beta};
-    const ParallelBondState st{rest_length[b], fn[b], fs[b], mt[b], mb[b], slip[b]};
+    const ParallelBondParams p{kn[b], ks[b], bond_radius(radius_multiplier, radius[i], radius[j]), moment_factor, beta};
+    // The normal force is not history (total form): the kernel neither reads nor stores it.
+    const ParallelBondState st{rest_length[b], 0.0, fs[b], mt[b], mb[b], slip[b]};
     const ParallelBondOutput out = evaluate_parallel_bond(p, st, in);
     const FailureMode mode = failure_mode(rules, out.sigma, out.tau, out.normal_stress, tensile[b], cohesion[b]);
-    fn[b] = intact ? out.next.fn : st.fn;
     fs[b] = select(intact, out.next.fs, st.fs);
     mt[b] = intact ? out.next.mt : st.mt;
     mb[b] = select(intact, out.next.mb, st.mb);
@@ -70,7 +72,6 @@ void evaluate_bonds(System& s) {
     branch_prev[b] = select(intact, in.branch, in.branch_prev);
     force_j[b] = select(intact, out.force_j, Vec3::Zero());
     torque_i[b] = select(intact, out.torque_i, Vec3::Zero());
-    torque_j[b] = select(intact, out.torque_j, Vec3::Zero());
     failing[b] = intact ? static_cast<std::uint8_t>(mode) : std::uint8_t{0};
   }
 }
@@ -88,8 +89,9 @@ void gather_forces(System& s) {
       const std::uint32_t entry = adj.entries[k];
       const std::uint32_t b = entry >> 1;
       if (entry & 1u) {
+        // branch_prev is the branch of this evaluation (a failed bond's force and torque are zero).
         f += B.force_j[b];
-        t += B.torque_j[b];
+        t += torque_on_j(B.torque_i[b], B.branch_prev[b], B.force_j[b]);
       } else {
         f -= B.force_j[b];
         t += B.torque_i[b];
@@ -98,6 +100,7 @@ void gather_forces(System& s) {
     e.force[el] = f;
     e.torque[el] = t;
   }
+  gather_manybody_forces(s);
   if (s.model.contact.enabled) gather_contact_forces(s);
   // Grip reactions: a serial sum in element order (deterministic).
   Vec3 bottom = Vec3::Zero(), top = Vec3::Zero();
@@ -198,8 +201,8 @@ double kinetic_energy(const System& s) {
 double bond_energy(const System& s) {
   const Bonds& B = s.bonds;
   double u = 0;
-  for (std::size_t b = 0; b < B.size(); ++b)
-    if (B.state[b] == BondState::intact) u += parallel_bond_energy(bond_params(s, b), bond_state(B, b));
+  for (std::uint32_t b = 0; b < B.size(); ++b)
+    if (B.state[b] == BondState::intact) u += parallel_bond_energy(bond_params(s, b), bond_state(s, b));
   return u;
 }
 

@@ -16,11 +16,15 @@ void evaluate_bonds(System& s);
 // once, before the cell is strained), Ω_i and ΔC per grain; then V_i⁻¹ over the intact bonds.
 // Does nothing (and frees the data) when manybody.type is none.
 void refresh_manybody(System& s);
-// Stage, between evaluate_bonds and gather_forces: per element, its term's forces on its neighbours;
-// then per bond, the pair force they add up to along it, added to force_j. (Element i's term puts
-// f_ij on j and −f_ij on i, so bond b = (i, j) carries f_ij − f_ji on j: the gather, grip reactions
-// and the Love–Weber stress then include the term.) Skipped when manybody.type is none.
+// Stage, between evaluate_bonds and gather_forces: per element, its term's forces on its neighbours.
+// (Element i's term puts f_ij on j and −f_ij on i, so bond b = (i, j) carries f_ij − f_ji on j.)
+// Skipped when manybody.type is none.
 void evaluate_manybody(System& s);
+// The pair force f_ij − f_ji that the term puts on j along bond b at the last evaluation (zero when off),
+// for the Love–Weber stress. Kept apart from the bond's force_j, whose torques follow from it alone.
+Vec3 manybody_pair_force(const System& s, std::uint32_t b);
+// Adds the term's forces to each element's resultant (called by gather_forces).
+void gather_manybody_forces(System& s);
 // Many-body energy Σ_i E_i (J) at the current positions; refresh_manybody must be current.
 double manybody_energy(const System& s);
 // Adds each element's share of the many-body term's translational stiffness (manybody_stiffness_bound

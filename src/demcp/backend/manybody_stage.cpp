@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "demcp/backend/cpu.hpp"
+#include "demcp/backend/gather.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/crystal/orientation.hpp"
 
@@ -112,14 +113,23 @@ void evaluate_manybody(System& s) {
     manybody_energy_forces(M.X_active.data() + begin, M.x.data() + begin, static_cast<int>(end - begin),
                            M.pre[el], M.omega[el], M.dC[grain], M.f.data() + begin);
   }
-  Bonds& B = s.bonds;
-  const auto nb = static_cast<std::ptrdiff_t>(B.size());
-#pragma omp parallel for schedule(static) if (nb > 4096)
-  for (std::ptrdiff_t bi = 0; bi < nb; ++bi) {
-    const auto b = static_cast<std::size_t>(bi);
-    // On j: i's term's force on j, and j's own term's reaction to its force on i.
-    if (B.state[b] == BondState::intact) B.force_j[b] += M.f[M.slot[2 * b]] - M.f[M.slot[2 * b + 1]];
-  }
+}
+
+Vec3 manybody_pair_force(const System& s, std::uint32_t b) {
+  if (!manybody_on(s)) return Vec3::Zero();
+  const ManyBodyData& M = s.manybody;
+  // On j: i's term's force on j, and j's own term's reaction to its force on i.
+  return M.f[M.slot[2 * b]] - M.f[M.slot[2 * b + 1]];
+}
+
+void gather_manybody_forces(System& s) {
+  if (!manybody_on(s)) return;
+  const ManyBodyData& M = s.manybody;
+  // Entry k of an element's list, code c: the other end's term acts on the element through entry
+  // slot[c ^ 1], and the element's own term's force on the other end comes back as a reaction.
+  // A failed bond adds zero (its X_active is zero).
+  add_gathered_forces(s.elements, s.adjacency,
+                      [&](std::uint32_t k, std::uint32_t entry) { return Vec3(M.f[M.slot[entry ^ 1u]] - M.f[k]); });
 }
 
 void add_manybody_stiffness(const System& s, std::vector<double>& k_tr) {

@@ -129,7 +129,6 @@ void apply_bond_events(System& s) {
       harden_around(s, b);
     } else {
       B.state[b] = BondState::failed;
-      B.fn[b] = 0;
       B.fs[b] = Vec3::Zero();
       B.mt[b] = 0;
       B.mb[b] = Vec3::Zero();

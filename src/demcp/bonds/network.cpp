@@ -7,10 +7,10 @@ namespace demcp {
 
 void reserve_bonds(Bonds& B, std::size_t n) {
   B.i.reserve(n); B.j.reserve(n); B.image.reserve(n); B.gap0.reserve(n); B.kn.reserve(n); B.ks.reserve(n);
-  B.radius.reserve(n); B.tensile_strength.reserve(n); B.shear_strength.reserve(n); B.rest_length.reserve(n);
-  B.branch_prev.reserve(n); B.fn.reserve(n); B.fs.reserve(n); B.mt.reserve(n); B.mb.reserve(n);
+  B.tensile_strength.reserve(n); B.shear_strength.reserve(n); B.rest_length.reserve(n);
+  B.branch_prev.reserve(n); B.fs.reserve(n); B.mt.reserve(n); B.mb.reserve(n);
   B.slip.reserve(n); B.times_reformed.reserve(n); B.state.reserve(n); B.force_j.reserve(n);
-  B.torque_i.reserve(n); B.torque_j.reserve(n); B.failing.reserve(n);
+  B.torque_i.reserve(n); B.failing.reserve(n);
 }
 
 BondStiffness bond_stiffness(const System& s, std::uint32_t a, std::uint32_t b, const Vec3& n_lab) {
@@ -40,7 +40,6 @@ void reset_bond(System& s, std::uint32_t b) {
   B.ks[b] = k.ks;
   B.rest_length[b] = length;
   B.branch_prev[b] = branch;
-  B.fn[b] = 0;
   B.fs[b] = Vec3::Zero();
   B.mt[b] = 0;
   B.mb[b] = Vec3::Zero();
@@ -56,12 +55,10 @@ std::uint32_t add_bond(System& s, std::uint32_t i, std::uint32_t j, const std::a
   B.image.push_back(image);
   B.kn.push_back(0);
   B.ks.push_back(0);
-  B.radius.push_back(s.model.bond.radius_multiplier * std::min(ri, rj));
   B.tensile_strength.push_back(s.model.bond.tensile_strength);
   B.shear_strength.push_back(s.model.bond.shear_strength);
   B.rest_length.push_back(0);
   B.branch_prev.push_back(Vec3::Zero());
-  B.fn.push_back(0);
   B.fs.push_back(Vec3::Zero());
   B.mt.push_back(0);
   B.mb.push_back(Vec3::Zero());
@@ -70,7 +67,6 @@ std::uint32_t add_bond(System& s, std::uint32_t i, std::uint32_t j, const std::a
   B.state.push_back(BondState::intact);
   B.force_j.push_back(Vec3::Zero());
   B.torque_i.push_back(Vec3::Zero());
-  B.torque_j.push_back(Vec3::Zero());
   B.failing.push_back(0);
   B.gap0.push_back(0);
   reset_bond(s, b);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "demcp/bonds/parallel_bond.hpp"
 #include "demcp/dynamics/system.hpp"
 #include "demcp/neighbor/pair_search.hpp"
 
@@ -14,6 +15,16 @@ namespace demcp {
 inline Vec3 bond_branch(const System& s, std::uint32_t b) {
   const Vec3 d = s.elements.x[s.bonds.j[b]] - s.elements.x[s.bonds.i[b]];
   return s.cell.periodic ? Vec3(d + s.cell.shift(s.bonds.image[b])) : d;
+}
+
+// Radius R̄ and normal force of bond b (derived, not stored: core/bonds.hpp); zero force once failed.
+inline double bond_radius(const System& s, std::uint32_t b) {
+  return bond_radius(s.model.bond.radius_multiplier, s.elements.radius[s.bonds.i[b]], s.elements.radius[s.bonds.j[b]]);
+}
+inline double bond_normal_force(const System& s, std::uint32_t b) {
+  const Bonds& B = s.bonds;
+  if (B.state[b] != BondState::intact) return 0.0;
+  return bond_normal_force(B.kn[b], bond_section(bond_radius(s, b)).area, B.branch_prev[b].norm(), B.rest_length[b]);
 }
 
 // Bonds every pair whose surface gap is within the bonding gap; replaces any existing bonds.

@@ -22,6 +22,22 @@ inline BondSection bond_section(double radius) {
   return {area, 0.25 * area * r2, 0.5 * area * r2};
 }
 
+// Bond radius R̄ = λ̄ min(Ri, Rj) (MODEL.md §3).
+inline double bond_radius(double multiplier, double radius_i, double radius_j) {
+  return multiplier * std::min(radius_i, radius_j);
+}
+
+// Total-form normal force, tension positive: k̄n A (l - l_rest).
+inline double bond_normal_force(double kn, double area, double length, double rest_length) {
+  return kn * area * (length - rest_length);
+}
+
+// The torque on j from the torque on i: the bond's forces and moments are balanced, and the lever
+// arms of the two ends add up to the branch, so torque_i + torque_j + branch x force_j = 0.
+inline Vec3 torque_on_j(const Vec3& torque_i, const Vec3& branch, const Vec3& force_j) {
+  return -torque_i - branch.cross(force_j);
+}
+
 struct ParallelBondParams {
   double kn, ks;           // per-area stiffness (Pa/m)
   double radius;           // bond radius (m)
@@ -133,7 +149,7 @@ inline double parallel_bond_energy(const ParallelBondParams& p, const ParallelBo
   const double twist = dtheta.dot(n);
   const Vec3 bend = dtheta - twist * n;
 
-  out.next.fn = p.kn * sec.area * (length - s.rest_length);
+  out.next.fn = bond_normal_force(p.kn, sec.area, length, s.rest_length);
   out.next.fs -= p.ks * sec.area * du_shear;
   out.next.slip += du_shear;
   out.next.mt -= p.moment_factor * p.ks * sec.polar * twist;

@@ -14,9 +14,9 @@ namespace demcp {
 
 void evaluate_forces(System& s, bool measure) {
   cpu::evaluate_bonds(s);      // bond springs and failure criteria, per bond
-  cpu::evaluate_manybody(s);   // local-strain term, added to the bonds as pair forces
+  cpu::evaluate_manybody(s);   // local-strain term: per element, its forces on its neighbours
   if (s.model.contact.enabled) cpu::evaluate_contacts(s);  // compression-only contact of unbonded pairs
-  cpu::gather_forces(s);       // resultant force and moment per element, grip reactions
+  cpu::gather_forces(s);       // resultant force and moment per element (bonds, term, contacts), grip reactions
   cpu::damp_forces(s, measure);  // local and viscous damping on free elements
 }
 
@@ -47,7 +47,7 @@ double critical_timestep(const System& s) {
     const Vec3 n = branch / l;
     const Vec3 n2 = n.cwiseProduct(n);
     const Vec3 t2 = Vec3::Ones() - n2;
-    const BondSection sec = bond_section(B.radius[b]);
+    const BondSection sec = bond_section(bond_radius(s, b));
     const double kn = B.kn[b] * sec.area, ks = B.ks[b] * sec.area;
     const double k_bend = mf * B.kn[b] * sec.inertia, k_twist = mf * B.ks[b] * sec.polar;
     const Vec3 tr = kn * n2 + ks * t2;

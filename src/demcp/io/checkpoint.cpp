@@ -63,7 +63,7 @@ struct Counts {
   }
 };
 
-// The section table of format version 1: f(tag, count, array) for every stored array, in file order.
+// The section table of format version 2 (version 1 also stored the bond radius and normal force): f(tag, count, array) for every stored array, in file order.
 // D is CheckpointData or const CheckpointData, so writing, reading and sizing share this one list.
 template <class D, class F>
 void for_each_section(D& d, F&& f) {
@@ -86,12 +86,10 @@ void for_each_section(D& d, F&& f) {
   f("BGP0", Count::bonds, b.gap0);
   f("BKN_", Count::bonds, b.kn);
   f("BKS_", Count::bonds, b.ks);
-  f("BRAD", Count::bonds, b.radius);
   f("BTEN", Count::bonds, b.tensile_strength);
   f("BSHR", Count::bonds, b.shear_strength);
   f("BRST", Count::bonds, b.rest_length);
   f("BBRP", Count::bonds, b.branch_prev);
-  f("BFN_", Count::bonds, b.fn);
   f("BFS_", Count::bonds, b.fs);
   f("BMT_", Count::bonds, b.mt);
   f("BMB_", Count::bonds, b.mb);
@@ -175,13 +173,12 @@ std::optional<std::string> find_problem(const CheckpointData& d) {
     if (!finite_nonnegative(b.kn[k]) || !finite_nonnegative(b.ks[k])) {
       return bad("stiffness kn or ks is not finite and >= 0");
     }
-    if (!finite_nonnegative(b.radius[k])) return bad("radius is not finite and >= 0");
     if (!finite_nonnegative(b.tensile_strength[k]) || !finite_nonnegative(b.shear_strength[k])) {
       return bad("tensile or shear strength is not finite and >= 0");
     }
     if (!finite_nonnegative(b.rest_length[k])) return bad("rest_length is not finite and >= 0");
     if (!b.branch_prev[k].allFinite()) return bad("branch_prev is not finite");
-    if (!std::isfinite(b.fn[k]) || !std::isfinite(b.mt[k])) return bad("fn or mt is not finite");
+    if (!std::isfinite(b.mt[k])) return bad("mt is not finite");
     if (!b.fs[k].allFinite() || !b.mb[k].allFinite()) return bad("fs or mb is not finite");
     if (!b.slip[k].allFinite()) return bad("slip is not finite");
     if (static_cast<std::uint8_t>(b.state[k]) > static_cast<std::uint8_t>(BondState::failed)) {
@@ -414,7 +411,6 @@ CheckpointData read_checkpoint(const std::filesystem::path& path) {
   const std::size_t m = d.bonds.size();
   d.bonds.force_j.assign(m, Vec3::Zero());
   d.bonds.torque_i.assign(m, Vec3::Zero());
-  d.bonds.torque_j.assign(m, Vec3::Zero());
   d.bonds.failing.assign(m, 0);
   return d;
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "demcp/backend/cpu.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/loading/linear_response.hpp"
 
@@ -13,10 +14,11 @@ namespace demcp {
 Mat3 love_weber_stress(const System& s) {
   Mat3 sigma = Mat3::Zero();
   const Bonds& B = s.bonds;
-  for (std::size_t b = 0; b < B.size(); ++b) {
+  for (std::uint32_t b = 0; b < B.size(); ++b) {
     if (B.state[b] != BondState::intact) continue;
-    // Force on i by j is -force_j; branch l = x_j - x_i (its value at the last evaluation).
-    sigma -= B.force_j[b] * B.branch_prev[b].transpose();
+    // Force on i by j is -(bond force + many-body pair force); branch l = x_j - x_i (its value at the
+    // last evaluation).
+    sigma -= (B.force_j[b] + cpu::manybody_pair_force(s, b)) * B.branch_prev[b].transpose();
   }
   sigma /= s.cell.volume();
   return 0.5 * (sigma + sigma.transpose());

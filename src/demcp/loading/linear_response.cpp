@@ -25,7 +25,7 @@ ElementStiffness element_stiffness(const System& s) {
   const Bonds& B = s.bonds;
   for (std::uint32_t b = 0; b < B.size(); ++b) {
     if (B.state[b] != BondState::intact) continue;
-    const BondSection sec = bond_section(B.radius[b]);
+    const BondSection sec = bond_section(bond_radius(s, b));
     const double kn = B.kn[b] * sec.area, ks = B.ks[b] * sec.area;
     const double gap = bond_branch(s, b).norm() - e.radius[B.i[b]] - e.radius[B.j[b]];
     for (std::uint32_t el : {B.i[b], B.j[b]}) {
@@ -77,7 +77,6 @@ void HessianProduct::forces(const DofVector& v, double h, DofVector& out) {
   Bonds& B = work_.bonds;
   const Bonds& B0 = reference_.bonds;
   e.x = reference_.elements.x;
-  B.fn = B0.fn;
   B.fs = B0.fs;
   B.mt = B0.mt;
   B.mb = B0.mb;

@@ -131,7 +131,7 @@ Mat6 bond_network_affine_stiffness(const System& s) {
   for (std::uint32_t b = 0; b < s.bonds.size(); ++b) {
     if (s.bonds.state[b] != BondState::intact) continue;
     const Vec3 l = bond_branch(s, b);
-    const double area = bond_section(s.bonds.radius[b]).area;
+    const double area = bond_section(bond_radius(s, b)).area;
     n.push_back(l.normalized());
     kn.push_back(s.bonds.kn[b] * area);
     ks.push_back(s.bonds.ks[b] * area);
@@ -287,7 +287,7 @@ BondFabric crystal_bond_fabric(const System& s) {
     if (s.bonds.state[b] != BondState::intact) continue;
     const Vec3 l = bond_branch(s, b);
     f.n.push_back(g * l.normalized());
-    f.geometry.push_back(bond_section(s.bonds.radius[b]).area /
+    f.geometry.push_back(bond_section(bond_radius(s, b)).area /
                          (s.elements.radius[s.bonds.i[b]] + s.elements.radius[s.bonds.j[b]]));
     f.weight.push_back(l.squaredNorm() / volume);
   }

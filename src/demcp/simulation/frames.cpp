@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "demcp/simulation/frames.hpp"
 
-#include "demcp/bonds/parallel_bond.hpp"
+#include "demcp/bonds/network.hpp"
 #include "demcp/io/vtu_writer.hpp"
 
 namespace demcp {
@@ -26,12 +26,12 @@ void write_frame(const std::filesystem::path& path, const System& s, const Eleme
   std::vector<double> normal_stress, shear_stress;
   std::vector<std::int32_t> state, reformed;
   lines.reserve(2 * m);
-  for (std::size_t b = 0; b < m; ++b) {
+  for (std::uint32_t b = 0; b < m; ++b) {
     if (B.image[b] != std::array<std::int8_t, 3>{0, 0, 0}) continue;
     lines.push_back(B.i[b]);
     lines.push_back(B.j[b]);
-    const double area = bond_section(B.radius[b]).area;
-    normal_stress.push_back(B.fn[b] / area);
+    const double area = bond_section(bond_radius(s, b)).area;
+    normal_stress.push_back(bond_normal_force(s, b) / area);
     shear_stress.push_back(B.fs[b].norm() / area);
     state.push_back(static_cast<std::int32_t>(B.state[b]));
     reformed.push_back(B.times_reformed[b]);

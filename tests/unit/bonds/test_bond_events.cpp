@@ -48,7 +48,7 @@ TEST(BondEvents, ReformsBelowDeltaMaxAndFailsForGoodBeyond) {
     EXPECT_EQ(s.counters.broken_tension, 1u);
     EXPECT_DOUBLE_EQ(s.bonds.rest_length[0], 1.0 + opening);  // re-created stress-free where it is
     evaluate_forces(s, false);
-    EXPECT_NEAR(s.bonds.fn[0], 0.0, 1e-12);
+    EXPECT_NEAR(bond_normal_force(s, 0), 0.0, 1e-12);
   }
   {
     System s = fixtures::bonded_pair(0.5);

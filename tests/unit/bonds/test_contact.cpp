@@ -24,7 +24,7 @@ TEST(Contact, ActsOnlyOnUnbondedPairsThroughTheStep) {
   s.elements.x[1].x() -= 0.01;  // overlap 0.01
   evaluate_forces(s, false);
   // The intact bond carries the pair in compression; contact adds nothing.
-  const double k_bond = s.bonds.kn[0] * bond_section(s.bonds.radius[0]).area;
+  const double k_bond = s.bonds.kn[0] * bond_section(bond_radius(s, 0)).area;
   EXPECT_NEAR(s.elements.force[1].x(), k_bond * 0.01, 1e-9 * k_bond);  // at rest, so local damping is zero
   s.bonds.state[0] = BondState::failed;
   evaluate_forces(s, false);

@@ -88,6 +88,8 @@ TEST(ParallelBond, ForcesAndMomentsBalance) {
     const Vec3 total = xi.cross(-out.force_j) + (xi + branch).cross(out.force_j) + out.torque_i + out.torque_j;
     const double scale = out.force_j.norm() * R + out.torque_j.norm();
     EXPECT_LT(total.norm(), 1e-12 * scale);
+    // The same balance gives the gather its torque on j (not stored per bond).
+    EXPECT_LT((torque_on_j(out.torque_i, branch, out.force_j) - out.torque_j).norm(), 1e-12 * scale);
   }
 }
 

@@ -103,7 +103,7 @@ TEST(Rewiring, NewBondHasTheDirectionLawStiffnessAndNoForce) {
   EXPECT_NEAR(s.bonds.gap0[3], 0.01, 1e-15);
   // Stress-free where it was created: the next evaluation gives no force on the pair.
   evaluate_forces(s, false);
-  const double scale = s.bonds.kn[2] * bond_section(s.bonds.radius[2]).area * tol * R;  // force at a gap-sized stretch
+  const double scale = s.bonds.kn[2] * bond_section(bond_radius(s, 2)).area * tol * R;  // force at a gap-sized stretch
   for (std::uint32_t e : {0u, 1u, 2u, 3u}) EXPECT_LE(s.elements.force[e].norm(), 1e-12 * scale) << e;
   EXPECT_GT(s.elements.force[7].norm(), 1e-3 * scale);  // the stretched assembly bond does pull
 }

@@ -108,10 +108,9 @@ CheckpointData random_data(std::size_t n, std::size_t m, std::uint64_t seed) {
     b.state.push_back(static_cast<BondState>(r.below(2)));
   }
   fill(b.gap0, m, edge_any, [&] { return r.any(); });
-  for (auto* v : {&b.kn, &b.ks, &b.radius, &b.tensile_strength, &b.shear_strength, &b.rest_length}) {
+  for (auto* v : {&b.kn, &b.ks, &b.tensile_strength, &b.shear_strength, &b.rest_length}) {
     fill(*v, m, edge_nonnegative, [&] { return r.nonnegative(); });
   }
-  fill(b.fn, m, edge_any, [&] { return r.any(); });
   fill(b.mt, m, edge_any, [&] { return r.any(); });
   for (auto* v : {&b.branch_prev, &b.fs, &b.mb, &b.slip}) fill(*v, m, r);
 
@@ -172,8 +171,8 @@ const std::vector<SectionSpec> sections = {
     {"EPOS", 24, 'n'}, {"EREF", 24, 'n'}, {"EVEL", 24, 'n'}, {"EOMG", 24, 'n'}, {"EFRC", 24, 'n'},
     {"ETRQ", 24, 'n'}, {"ERAD", 8, 'n'},  {"EIMS", 8, 'n'},  {"EIIN", 8, 'n'},  {"EGRN", 4, 'n'},
     {"EMOT", 1, 'n'},  {"BI__", 4, 'm'},  {"BJ__", 4, 'm'},  {"BIMG", 3, 'm'},  {"BGP0", 8, 'm'},
-    {"BKN_", 8, 'm'},  {"BKS_", 8, 'm'},  {"BRAD", 8, 'm'},  {"BTEN", 8, 'm'},  {"BSHR", 8, 'm'},
-    {"BRST", 8, 'm'},  {"BBRP", 24, 'm'}, {"BFN_", 8, 'm'},  {"BFS_", 24, 'm'}, {"BMT_", 8, 'm'},
+    {"BKN_", 8, 'm'},  {"BKS_", 8, 'm'},  {"BTEN", 8, 'm'},  {"BSHR", 8, 'm'},  {"BRST", 8, 'm'},
+    {"BBRP", 24, 'm'}, {"BFS_", 24, 'm'}, {"BMT_", 8, 'm'},
     {"BMB_", 24, 'm'}, {"BSLP", 24, 'm'}, {"BREF", 2, 'm'},  {"BSTA", 1, 'm'},  {"LDST", 8, 's'},
     {"LDID", 4, 'i'},  {"RUNJ", 1, 'j'}};
 
@@ -244,12 +243,10 @@ TEST_F(Checkpoint, RoundTripRestoresEveryBit) {
   EXPECT_TRUE(same_bytes(p.gap0, q.gap0));
   EXPECT_TRUE(same_bytes(p.kn, q.kn));
   EXPECT_TRUE(same_bytes(p.ks, q.ks));
-  EXPECT_TRUE(same_bytes(p.radius, q.radius));
   EXPECT_TRUE(same_bytes(p.tensile_strength, q.tensile_strength));
   EXPECT_TRUE(same_bytes(p.shear_strength, q.shear_strength));
   EXPECT_TRUE(same_bytes(p.rest_length, q.rest_length));
   EXPECT_TRUE(same_bytes(p.branch_prev, q.branch_prev));
-  EXPECT_TRUE(same_bytes(p.fn, q.fn));
   EXPECT_TRUE(same_bytes(p.fs, q.fs));
   EXPECT_TRUE(same_bytes(p.mt, q.mt));
   EXPECT_TRUE(same_bytes(p.mb, q.mb));
@@ -259,7 +256,6 @@ TEST_F(Checkpoint, RoundTripRestoresEveryBit) {
   // The per-step outputs are not stored: sized for the next force evaluation, zero.
   EXPECT_EQ(q.force_j.size(), 3000u);
   EXPECT_EQ(q.torque_i.size(), 3000u);
-  EXPECT_EQ(q.torque_j.size(), 3000u);
   EXPECT_EQ(q.failing, std::vector<std::uint8_t>(3000, 0));
 
   EXPECT_EQ(r.cell.periodic, d.cell.periodic);
@@ -304,10 +300,10 @@ TEST_F(Checkpoint, FileSizeFollowsTheFormatTable) {
   // The sizes the header comment documents, and the field types they come from.
   EXPECT_EQ(per_element, 6 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::int32_t) + sizeof(Motion));
   EXPECT_EQ(per_element, 173u);
-  EXPECT_EQ(per_bond, 2 * sizeof(std::uint32_t) + sizeof(std::array<std::int8_t, 3>) + 9 * sizeof(double) +
+  EXPECT_EQ(per_bond, 2 * sizeof(std::uint32_t) + sizeof(std::array<std::int8_t, 3>) + 7 * sizeof(double) +
                           4 * sizeof(Vec3) + sizeof(std::uint16_t) + sizeof(BondState));
-  EXPECT_EQ(per_bond, 182u);
-  EXPECT_EQ(header_bytes + sections.size() * 16 + 4, 721u);
+  EXPECT_EQ(per_bond, 166u);
+  EXPECT_EQ(header_bytes + sections.size() * 16 + 4, 689u);
   EXPECT_EQ(fs::file_size(path), predicted);
 }
 
@@ -372,12 +368,12 @@ TEST_F(Checkpoint, OtherFormatVersionsAreRefusedNamingBoth) {
   const fs::path path = dir_ / "c.bin";
   write_checkpoint(path, random_data(10, 20, 19));
   std::string bytes = read_bytes(path);
-  patch<std::uint32_t>(bytes, 8, 2);
+  patch<std::uint32_t>(bytes, 8, 3);
   write_bytes(path, bytes);
   const std::string newer = read_error(path);
-  EXPECT_TRUE(contains(newer, "version 2")) << newer;
+  EXPECT_TRUE(contains(newer, "version 3")) << newer;
   EXPECT_TRUE(contains(newer, "newer")) << newer;
-  EXPECT_TRUE(contains(newer, "reads version 1")) << newer;
+  EXPECT_TRUE(contains(newer, "reads version 2")) << newer;
   EXPECT_TRUE(contains(newer, path.string())) << newer;
 
   patch<std::uint32_t>(bytes, 8, 0);
