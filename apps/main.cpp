@@ -181,6 +181,14 @@ int main(int argc, char** argv) {
         std::cout << (stable(r) ? "STABLE" : "UNSTABLE") << ": Hessian eigenvalues " << r.stability->lambda_min
                   << " to " << r.stability->lambda_max << " 1/s^2 (" << r.stability->iterations
                   << " Lanczos steps), smallest eigenvalue of C " << r.born_min_eigenvalue / 1e9 << " GPa\n";
+      if (!r.relaxed)
+        std::cerr << "demcp: warning: the probe's relaxation did not converge (unbalanced-force ratio "
+                  << r.relax_residual << " > elastic.relax_tolerance " << c.get_real("elastic.relax_tolerance")
+                  << ", " << r.relax_iterations << " iterations)"
+                  << (r.negative_curvature ? ": it met an unstable mode, so the cell is not stable and C is not its "
+                                             "relaxed stiffness (check with --check-stability)"
+                                           : ": raise elastic.max_iterations")
+                  << "\n";
       if (const auto t = elastic_target.target())
         std::cout << "target C11 " << t->C11 / 1e9 << ", C12 " << t->C12 / 1e9 << ", C44 " << t->C44 / 1e9 << " GPa\n";
       return 0;

@@ -4,8 +4,11 @@
 // of the dynamical matrices of shared/physics/theory_checks.py (D_trans, D6) over that grid.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "../support/systems.hpp"
 #include "demcp/backend/cpu.hpp"
+#include "demcp/loading/linear_response.hpp"
 #include "demcp/loading/stability.hpp"
 
 using namespace demcp;
@@ -35,6 +38,29 @@ StabilityReport check(const System& s) {
   StabilitySettings settings;
   settings.iterations = 600;
   return check_stability(s, settings);
+}
+
+// T3: k_n = 68.55, k_s = 6.85, ΔC = (17.6, 53.18, 0) GPa·a (an indefinite ΔC), small bend springs.
+System copper_local_strain_t3() {
+  System s = fcc(68.55, 6.85);
+  s.model.bond.moment_factor = moment_factor_for_bend(0.01 * 68.55 * std::pow(s.elements.radius[0], 2), 68.55, s);
+  s.model.manybody.type = ManyBodyType::local_strain;
+  s.model.manybody.dC11 = 17.6;
+  s.model.manybody.dC12 = 53.18;
+  s.model.manybody.dC44 = 0.0;
+  cpu::refresh_manybody(s);
+  return s;
+}
+
+// T3 negative control: Cu by pairs only, k_n = 89.6, k_s = −14.2, plus the volumetric K' = 17.6,
+// bend springs 0.1.
+System copper_pair_only_t3() {
+  System s = fcc(89.6, -14.2);
+  s.model.bond.moment_factor = moment_factor_for_bend(0.1, 89.6, s);
+  s.model.manybody.type = ManyBodyType::volumetric;
+  s.model.manybody.K_v = 17.6;
+  cpu::refresh_manybody(s);
+  return s;
 }
 
 }  // namespace
@@ -68,15 +94,7 @@ TEST(Stability, BornLimitOfSecondNeighbourSofteningT4) {
 }
 
 TEST(Stability, CopperLocalStrainModelWithRotationsIsStableT3) {
-  // T3: k_n = 68.55, k_s = 6.85, ΔC = (17.6, 53.18, 0) GPa·a (an indefinite ΔC), small bend springs.
-  System s = fcc(68.55, 6.85);
-  s.model.bond.moment_factor = moment_factor_for_bend(0.01 * 68.55 * std::pow(s.elements.radius[0], 2), 68.55, s);
-  s.model.manybody.type = ManyBodyType::local_strain;
-  s.model.manybody.dC11 = 17.6;
-  s.model.manybody.dC12 = 53.18;
-  s.model.manybody.dC44 = 0.0;
-  cpu::refresh_manybody(s);
-  const StabilityReport r = check(s);
+  const StabilityReport r = check(copper_local_strain_t3());
   EXPECT_TRUE(r.stable) << "lambda_min " << r.lambda_min;
   EXPECT_GT(r.lambda_min, 0.0);
 }
@@ -85,12 +103,23 @@ TEST(Stability, CopperPairOnlyFitIsUnstableT3NegativeControl) {
   // T3 negative control: Cu by pairs only, k_n = 89.6, k_s = −14.2, plus the volumetric K' = 17.6,
   // bend springs 0.1. theory_checks gives ω²_min = −521.7 on this grid with twist springs 0.1; here
   // the twist spring is moment_factor · k_s J < 0.1, which can only lower the spectrum.
-  System s = fcc(89.6, -14.2);
-  s.model.bond.moment_factor = moment_factor_for_bend(0.1, 89.6, s);
-  s.model.manybody.type = ManyBodyType::volumetric;
-  s.model.manybody.K_v = 17.6;
-  cpu::refresh_manybody(s);
-  const StabilityReport r = check(s);
+  const StabilityReport r = check(copper_pair_only_t3());
   EXPECT_FALSE(r.stable);
   EXPECT_LT(r.lambda_min, -521.7);
+}
+
+TEST(Stability, StaticSolveMeetsTheUnstableModeOfTheT3NegativeControl) {
+  // The elastic probe's relaxation (a conjugate-gradient solve) from the same random displacement: on
+  // the unstable negative control it meets negative curvature and says so; on the stable model it
+  // does not.
+  const auto solve_displaced = [](System s) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1e-4, 1e-4);
+    for (Vec3& x : s.elements.x) x += Vec3(u(rng), u(rng), u(rng));
+    return solve_static(s, StaticSettings{});
+  };
+  const StaticResult unstable = solve_displaced(copper_pair_only_t3());
+  EXPECT_TRUE(unstable.negative_curvature);
+  const StaticResult stable = solve_displaced(copper_local_strain_t3());
+  EXPECT_FALSE(stable.negative_curvature);
 }

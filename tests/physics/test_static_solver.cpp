@@ -92,6 +92,7 @@ TEST(StaticSolver, ReachesTheEquilibriumOfDampedDynamics) {
 TEST(StaticSolver, RelaxationLowersTheStiffness) {
   const StiffnessMeasurement m = measure_stiffness(random_cell(), ProbeSettings{});
   EXPECT_LT(m.worst_residual, ProbeSettings{}.relax_tolerance);
+  EXPECT_FALSE(m.negative_curvature);
   const Eigen::SelfAdjointEigenSolver<Mat6> softening(mandel_form(m.C_unrelaxed - m.C));
   EXPECT_GT(softening.eigenvalues().minCoeff(), -1e-6 * m.C.norm());
   EXPECT_GT(softening.eigenvalues().maxCoeff(), 1e-2 * m.C.norm());

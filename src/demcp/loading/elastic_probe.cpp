@@ -63,6 +63,7 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
     Vec6 affine, relaxed;
     int iterations;
     double residual;
+    bool negative_curvature;
   };
   std::array<State, 12> states;
   const bool parallel_states = reference.elements.size() <= 4096;
@@ -84,11 +85,13 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
     const StaticResult relaxed = solve_static(s, solver);
     states[k].iterations = relaxed.iterations;
     states[k].residual = relaxed.residual;
+    states[k].negative_curvature = relaxed.negative_curvature;
     states[k].relaxed = voigt_stress(love_weber_stress(s));
   }
   StiffnessMeasurement out;
   out.max_iterations_used = 0;
   out.worst_residual = 0;
+  out.negative_curvature = false;
   Mat6 C, C0;
   for (int J = 0; J < 6; ++J) {
     const State &plus = states[2 * J], &minus = states[2 * J + 1];
@@ -97,6 +100,7 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
     for (const State* st : {&plus, &minus}) {
       out.max_iterations_used = std::max(out.max_iterations_used, st->iterations);
       out.worst_residual = std::max(out.worst_residual, st->residual);
+      out.negative_curvature = out.negative_curvature || st->negative_curvature;
     }
   }
   out.asymmetry = (C - C.transpose()).norm() / C.norm();

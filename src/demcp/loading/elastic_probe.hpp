@@ -27,6 +27,7 @@ struct StiffnessMeasurement {
   double asymmetry;   // ||C - Cᵀ|| / ||C|| before symmetrisation
   int max_iterations_used;  // most conjugate-gradient iterations over the 12 strained states
   double worst_residual;  // largest final unbalanced-force ratio over the 12 relaxations
+  bool negative_curvature;  // some relaxation met an unstable mode (StaticResult)
 };
 
 // Measures C of a periodic system at rest; the system itself is not changed. Bond failure is off

@@ -173,7 +173,7 @@ StaticResult solve_static(System& s, const StaticSettings& settings) {
     scale.segment<3>(6 * k).setConstant(kt > 0 ? 1.0 / std::sqrt(kt) : 0.0);
     scale.segment<3>(6 * k + 3).setConstant(kr > 0 ? 1.0 / std::sqrt(kr) : 0.0);
   }
-  StaticResult result{0, s.measures.unbalanced_ratio()};
+  StaticResult result{0, s.measures.unbalanced_ratio(), false};
   constexpr int max_passes = 8;
   DofVector y, r, p, Ap;
   for (int pass = 0; pass < max_passes && result.residual > settings.tolerance &&
@@ -198,8 +198,12 @@ StaticResult solve_static(System& s, const StaticSettings& settings) {
       // Curvature along p, relative to the preconditioned diagonal (order one): below 1e-9 p is a
       // mechanism (e.g. shear of a simple cubic lattice without shear springs), whose force no
       // linear solve balances, and the finite differences are noise there.
+      // Clearly negative curvature is an unstable mode, not a mechanism.
       const double pAp = p.dot(Ap);
-      if (!(pAp > 1e-9 * p.squaredNorm())) break;
+      if (!(pAp > 1e-9 * p.squaredNorm())) {
+        result.negative_curvature = result.negative_curvature || pAp < -1e-9 * p.squaredNorm();
+        break;
+      }
       const double alpha = rr / pAp;
       y += alpha * p;
       r -= alpha * Ap;

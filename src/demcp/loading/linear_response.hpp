@@ -61,6 +61,7 @@ struct StaticSettings {
 struct StaticResult {
   int iterations;   // conjugate-gradient iterations (each one Hessian-vector product, two force evaluations)
   double residual;  // final mean unbalanced force / mean bond force
+  bool negative_curvature = false;  // a search direction lowered the energy: the state is unstable
 };
 
 // Moves the free elements of `s` (velocities zeroed) to the equilibrium of its forces linearised about

@@ -63,6 +63,8 @@ ElasticReport measure_elastic(const System& reference, const ProbeSettings& sett
   r.asymmetry = m.asymmetry;
   r.relax_iterations = m.max_iterations_used;
   r.relax_residual = m.worst_residual;
+  r.relaxed = m.worst_residual <= settings.relax_tolerance;
+  r.negative_curvature = m.negative_curvature;
   r.born_min_eigenvalue =
       Eigen::SelfAdjointEigenSolver<Mat6>(mandel_form(m.C), Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
   r.elements = reference.elements.size();
@@ -78,7 +80,9 @@ ElasticReport elastic_report(const Config& config, bool with_stability) {
   return r;
 }
 
-bool stable(const ElasticReport& r) { return r.born_min_eigenvalue > 0 && (!r.stability || r.stability->stable); }
+bool stable(const ElasticReport& r) {
+  return r.born_min_eigenvalue > 0 && !r.negative_curvature && (!r.stability || r.stability->stable);
+}
 
 namespace {
 nlohmann::json matrix_json(const Mat6& C) {
@@ -115,6 +119,8 @@ std::string stiffness_json(const ElasticReport& r) {
       {"C_unrelaxed_voigt_Pa", matrix_json(r.C_unrelaxed)},
       {"relax_iterations", r.relax_iterations},
       {"relax_residual", r.relax_residual},
+      {"relaxed", r.relaxed},
+      {"negative_curvature", r.negative_curvature},
       {"born_min_eigenvalue_Pa", r.born_min_eigenvalue},
       {"stability", stability_json(r.stability)},
       {"stable", stable(r)},

@@ -30,6 +30,8 @@ struct ElasticReport {
   double asymmetry;  // ||C - C^T|| / ||C|| before symmetrisation
   int relax_iterations;   // most conjugate-gradient iterations over the 12 strained states
   double relax_residual;  // largest final unbalanced-force ratio
+  bool relaxed;           // relax_residual within elastic.relax_tolerance: C is the relaxed stiffness
+  bool negative_curvature;  // a relaxation met an unstable mode: the cell is not stable
   double born_min_eigenvalue;  // smallest eigenvalue of C_sample's Mandel form (Pa): > 0 is Born-stable
   std::optional<StabilityReport> stability;  // the Hessian check of the cell, when asked for
   std::size_t elements, bonds;
@@ -51,8 +53,9 @@ ElasticReport measure_elastic(const System& reference, const ProbeSettings& sett
 // check_stability, also the stability check of the cell at rest (`demcp elastic --check-stability`).
 ElasticReport elastic_report(const Config& config, bool check_stability = false);
 
-// Stable when both hold: C is positive definite (homogeneous strains, which the periodic cell's
-// Hessian does not contain) and the Hessian has no negative eigenvalue (every other mode).
+// Stable when all hold: C is positive definite (homogeneous strains, which the periodic cell's
+// Hessian does not contain), the Hessian has no negative eigenvalue (every other mode, when checked)
+// and no relaxation of the probe met negative curvature.
 bool stable(const ElasticReport& report);
 
 // stiffness.json (INTERFACE.md): C_voigt_Pa, C11_Pa, C12_Pa, C44_Pa, zener, asymmetry,

@@ -24,6 +24,9 @@ using Modes = std::array<double, 3>;
 
 Modes modes(const CubicTarget& c) { return {(c.C11 + 2 * c.C12) / 3, (c.C11 - c.C12) / 2, c.C44}; }
 
+// The share of the target that the pair part carries in its limiting mode; ΔC supplies the rest.
+constexpr double kPairShare = 0.9;
+
 CubicTarget constants(const Modes& m) { return {m[0] + 4.0 / 3.0 * m[1], m[0] - 2.0 / 3.0 * m[1], m[2]}; }
 
 std::array<double, 3> relative_errors(const CubicTarget& achieved, const CubicTarget& target) {
@@ -72,11 +75,12 @@ FitResult fit_manybody_model(const CubicTarget& target, const ManyBodyFitCell& c
   require_stable_target(target);
   const double safety = cell.safety;
   const ProbeSettings& settings = cell.settings;
-  // The pair part's modulus scaled (C is proportional to it, exactly).
+  // The pair part's modulus scaled (C is proportional to it, exactly) to carry kPairShare of the
+  // target in its limiting mode, so ΔC starts positive in every mode with room for the corrections.
   const Modes T = modes(target);
   Modes P = modes({cell.pair_alone.crystal.C11, cell.pair_alone.crystal.C12, cell.pair_alone.crystal.C44});
   double scale = INFINITY;
-  for (int m = 0; m < 3; ++m) scale = std::min(scale, T[m] / P[m]);
+  for (int m = 0; m < 3; ++m) scale = std::min(scale, kPairShare * T[m] / P[m]);
   for (double& p : P) p *= scale;
   System paired = cell.paired;
   paired.model.bond.modulus *= scale;
@@ -123,7 +127,9 @@ FitResult fit_manybody_model(const CubicTarget& target, const ManyBodyFitCell& c
       // Relaxation makes the response less than 1; a flat or noisy secant falls back to 1.
       double slope = std::abs(step) > 1e-3 * T[m] ? (M[m] - previous_measured[m]) / step : 1.0;
       if (!(slope > 0.2 && slope < 2.0)) slope = 1.0;
-      next[m] = delta[m] + (T[m] - M[m]) / slope;
+      // ΔC stays positive semi-definite: a negative mode is carried by the pair springs on average over
+      // a packing, not at every element, and made 27 000-element Cu cells unstable at elements of 3 bonds.
+      next[m] = std::max(0.0, delta[m] + (T[m] - M[m]) / slope);
     }
     previous_delta = delta;
     previous_measured = M;
