@@ -68,6 +68,17 @@ void drive_grips(System& s, const TensileRig& rig) {
   for (std::uint32_t k : rig.grip_bottom) s.elements.v[k] = Vec3(0, 0, -v);
 }
 
+TensileReading static_tensile_reading(const System& reference, const TensileRig& rig, double grip_strain,
+                                      const StaticSettings& settings) {
+  System s = reference;
+  s.model.bond.rules.break_in_tension = s.model.bond.rules.break_in_shear = false;
+  s.model.bond.rewiring = false;
+  const double middle = 0.5 * (mean_z(s, rig.grip_top) + mean_z(s, rig.grip_bottom));
+  for (Vec3& x : s.elements.x) x.z() = middle + (x.z() - middle) * (1.0 + grip_strain);
+  solve_static(s, settings);
+  return read_tensile(s, rig);
+}
+
 TensileReading read_tensile(const System& s, const TensileRig& rig) {
   TensileReading r;
   r.grip_strain = (mean_z(s, rig.grip_top) - mean_z(s, rig.grip_bottom)) / rig.grip_gap0 - 1.0;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "demcp/dynamics/system.hpp"
+#include "demcp/loading/linear_response.hpp"
 #include "demcp/packing/specimen.hpp"
 
 namespace demcp {
@@ -35,5 +36,12 @@ TensileReading read_tensile(const System& s, const TensileRig& rig);
 double grip_speed(const TensileRig& rig, double t);
 // Sets the grip elements' velocities for the coming step (the loading stage of the run loop).
 void drive_grips(System& s, const TensileRig& rig);
+
+// The quasi-static limit of the test at a small grip strain: `s` at rest stretched affinely along z
+// about the middle of the grips by `grip_strain`, its free elements brought to static equilibrium with
+// the grips held (solve_static), then read. Bond failure and rewiring are off. The initial slope of a
+// run slow enough to be quasi-static equals this reading's stress over its strain.
+TensileReading static_tensile_reading(const System& s, const TensileRig& rig, double grip_strain,
+                                      const StaticSettings& settings);
 
 }  // namespace demcp
