@@ -63,9 +63,10 @@ void expect_metals_fitted(const std::vector<std::string>& ids) {
 TEST(ManyBodyFit, EveryMetalOfTheTableWithinTwoPercent) { expect_metals_fitted({}); }
 
 // Not yet met, so not run by default (issue #4): with 12 elements per grain (the 1200-element cell) G is
-// 51.5 GPa, above G_HS+ (the grains are too coarse to relax as a continuum polycrystal does). With the
-// static probe the 8000-element cell (80 per grain, seed 1) runs in about 7 minutes on one loaded core,
-// fit included: G 48.59 GPa is inside the bounds but K 129.8 GPa is 5.3 % below the crystal's.
+// 51.5 GPa, above G_HS+ (the grains are too coarse to relax as a continuum polycrystal does). Fitted on
+// the 1 200-element cell and probed on 8 000 elements, K is 129.8 GPa (5.3 % low: the fit's cell size).
+// Fitted on an 8 000-element cell itself (12 min on one core) and probed there with 100 grains (80 per
+// grain): K 137.15 GPa (+0.06 %), G 50.06 GPa, 1.2 % above G_HS+.
 TEST(ManyBodyFit, DISABLED_CopperPolycrystalInsideHashinShtrikmanBounds) {
   const FitResult& fit = copper_fit();
   ASSERT_TRUE(fit.reachable) << fit.reason;
