@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
                   << " Lanczos steps), smallest eigenvalue of C " << r.born_min_eigenvalue / 1e9 << " GPa\n";
       if (!r.relaxed)
         std::cerr << "demcp: warning: the probe's relaxation did not converge (unbalanced-force ratio "
-                  << r.relax_residual << " > elastic.relax_tolerance " << c.get_real("elastic.relax_tolerance")
+                  << r.relax_residual << ", elastic.relax_tolerance " << c.get_real("elastic.relax_tolerance")
                   << ", " << r.relax_iterations << " iterations)"
                   << (r.negative_curvature ? ": it met an unstable mode, so the cell is not stable and C is not its "
                                              "relaxed stiffness (check with --check-stability)"

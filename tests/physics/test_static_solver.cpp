@@ -98,6 +98,16 @@ TEST(StaticSolver, RelaxationLowersTheStiffness) {
   EXPECT_GT(softening.eigenvalues().maxCoeff(), 1e-2 * m.C.norm());
 }
 
+TEST(StaticSolver, ProbeSaysWhenItsRelaxationWasCutShort) {
+  const System cell = random_cell();
+  ProbeSettings few;
+  few.max_iterations = 5;  // the default cell needs about 85
+  EXPECT_FALSE(measure_elastic(cell, few).relaxed);
+  const ElasticReport full = measure_elastic(cell, ProbeSettings{});
+  EXPECT_TRUE(full.relaxed);
+  EXPECT_FALSE(full.negative_curvature);
+}
+
 TEST(StaticSolver, SameBitsOnOneAndTwoThreads) {
   // 864 elements: the probe's 12 states run in parallel, one per thread.
   const System small = disordered_fcc(6);

@@ -63,7 +63,7 @@ ElasticReport measure_elastic(const System& reference, const ProbeSettings& sett
   r.asymmetry = m.asymmetry;
   r.relax_iterations = m.max_iterations_used;
   r.relax_residual = m.worst_residual;
-  r.relaxed = m.worst_residual <= settings.relax_tolerance;
+  r.relaxed = !m.negative_curvature && m.max_iterations_used < settings.max_iterations;
   r.negative_curvature = m.negative_curvature;
   r.born_min_eigenvalue =
       Eigen::SelfAdjointEigenSolver<Mat6>(mandel_form(m.C), Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
