@@ -56,37 +56,54 @@ void scale_inertia_to_timestep(System& s, double dt, double safety) {
 }
 
 StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSettings& settings) {
-  // The 12 strained states are independent: small cells solve them in parallel, one per thread
-  // (each on its own copy, so the bits do not depend on the thread count); large cells solve them in
-  // turn with every stage parallel inside.
-  struct State {
+  // Everything is linearised about the reference, each part by a central difference (exact to O(h²)):
+  //   affine:     σ_a(±h) of the cell strained by ±h (elements moved with it);
+  //   relaxation: H u = g, g = (f(+h) − f(−h))/2 the force the strain h puts on the elements, H the
+  //               reference's Hessian (conjugate gradient, linear_response.hpp);
+  //   relaxed:    C_J = (σ_a(+h) − σ_a(−h) + σ(+u) − σ(−u)) / 2h, σ(±u) of the reference displaced by ±u.
+  // This is the central difference of the relaxed stresses at ±h (u(−h) = −u(+h) to first order) with
+  // one solve per component instead of two. The six components are independent: small cells solve
+  // them in parallel, one per thread (each on its own copies, so the bits do not depend on the thread
+  // count); large cells solve them in turn with every stage parallel inside.
+  struct Component {
     Vec6 affine, relaxed;
     int iterations;
     double residual;
     bool negative_curvature;
   };
-  std::array<State, 12> states;
-  const bool parallel_states = reference.elements.size() <= 4096;
-  const StaticSettings solver{.tolerance = settings.relax_tolerance, .max_iterations = settings.max_iterations};
-#pragma omp parallel for schedule(dynamic) if (parallel_states)
-  for (int k = 0; k < 12; ++k) {
-    const int J = k / 2;
-    const double h = k % 2 == 0 ? settings.strain : -settings.strain;
-    System s = reference;
-    s.model.bond.rules.break_in_tension = s.model.bond.rules.break_in_shear = false;
-    s.model.bond.rewiring = false;  // the elastic response of the assembled network: no new bonds either
-    for (Vec3& w : s.elements.omega) w.setZero();
-    for (Vec3& v : s.elements.v) v.setZero();
-    const Mat3 F = Mat3::Identity() + voigt_strain(J, h);
-    for (Vec3& p : s.elements.x) p = F * p;
-    s.cell.H = F * s.cell.H;
-    evaluate_forces(s, true);
-    states[k].affine = voigt_stress(love_weber_stress(s));
-    const StaticResult relaxed = solve_static(s, solver);
-    states[k].iterations = relaxed.iterations;
-    states[k].residual = relaxed.residual;
-    states[k].negative_curvature = relaxed.negative_curvature;
-    states[k].relaxed = voigt_stress(love_weber_stress(s));
+  std::array<Component, 6> components;
+  System rest = reference;
+  rest.model.bond.rules.break_in_tension = rest.model.bond.rules.break_in_shear = false;
+  rest.model.bond.rewiring = false;  // the elastic response of the assembled network: no new bonds either
+  for (Vec3& w : rest.elements.omega) w.setZero();
+  for (Vec3& v : rest.elements.v) v.setZero();
+  const DofVector scale = jacobi_scale(rest);
+  const double h = settings.strain;
+  const bool parallel_components = reference.elements.size() <= 4096;
+#pragma omp parallel for schedule(dynamic) if (parallel_components)
+  for (int J = 0; J < 6; ++J) {
+    const auto strained = [&](double strain) {
+      System s = rest;
+      const Mat3 F = Mat3::Identity() + voigt_strain(J, strain);
+      for (Vec3& p : s.elements.x) p = F * p;
+      s.cell.H = F * s.cell.H;
+      evaluate_forces(s, true);
+      return s;
+    };
+    const System plus = strained(h), minus = strained(-h);
+    Component& c = components[J];
+    c.affine = (voigt_stress(love_weber_stress(plus)) - voigt_stress(love_weber_stress(minus))) / (2 * h);
+    HessianProduct A(rest, scale, StaticSettings{}.displacement);
+    const std::vector<DofVector> rigid = rigid_modes(rest, A);
+    DofVector r = 0.5 * (scaled_forces(plus, A, rigid) - scaled_forces(minus, A, rigid)), y;
+    const ConjugateGradientResult cg = conjugate_gradient(A, rigid, r, y, plus.measures.mean_bond_force,
+                                                          settings.relax_tolerance, settings.max_iterations);
+    c.iterations = cg.iterations;
+    c.negative_curvature = cg.negative_curvature;
+    c.residual = residual_ratio(r, A, plus.measures.mean_bond_force);
+    const Vec6 relaxation_plus = voigt_stress(love_weber_stress(A.displaced(y, 1.0)));
+    const Vec6 relaxation_minus = voigt_stress(love_weber_stress(A.displaced(y, -1.0)));
+    c.relaxed = c.affine + (relaxation_plus - relaxation_minus) / (2 * h);
   }
   StiffnessMeasurement out;
   out.max_iterations_used = 0;
@@ -94,14 +111,12 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
   out.negative_curvature = false;
   Mat6 C, C0;
   for (int J = 0; J < 6; ++J) {
-    const State &plus = states[2 * J], &minus = states[2 * J + 1];
-    C.col(J) = (plus.relaxed - minus.relaxed) / (2.0 * settings.strain);
-    C0.col(J) = (plus.affine - minus.affine) / (2.0 * settings.strain);
-    for (const State* st : {&plus, &minus}) {
-      out.max_iterations_used = std::max(out.max_iterations_used, st->iterations);
-      out.worst_residual = std::max(out.worst_residual, st->residual);
-      out.negative_curvature = out.negative_curvature || st->negative_curvature;
-    }
+    const Component& c = components[J];
+    C.col(J) = c.relaxed;
+    C0.col(J) = c.affine;
+    out.max_iterations_used = std::max(out.max_iterations_used, c.iterations);
+    out.worst_residual = std::max(out.worst_residual, c.residual);
+    out.negative_curvature = out.negative_curvature || c.negative_curvature;
   }
   out.asymmetry = (C - C.transpose()).norm() / C.norm();
   out.C = 0.5 * (C + C.transpose());

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The elastic probe (MODEL.md §7, THEORY.md §4): a periodic cell, ±h affine strain in each of the six
-// Voigt components, static relaxation (conjugate gradient, loading/linear_response.hpp), Love–Weber
-// stress, central differences give the 6×6 stiffness C.
+// Voigt components, static relaxation (conjugate gradient on the linearised problem,
+// loading/linear_response.hpp), Love–Weber stress, central differences give the 6×6 stiffness C.
 #pragma once
 #include "demcp/core/math.hpp"
 #include "demcp/dynamics/system.hpp"
@@ -18,15 +18,15 @@ Mat3 voigt_strain(int component, double h);
 struct ProbeSettings {
   double strain = 1e-5;
   double relax_tolerance = 1e-8;  // stop when mean unbalanced force / mean bond force is below this
-  int max_iterations = 20000;     // conjugate-gradient iterations per strained state
+  int max_iterations = 20000;     // conjugate-gradient iterations per strain component
 };
 
 struct StiffnessMeasurement {
   Mat6 C;             // relaxed, symmetrised (Pa)
   Mat6 C_unrelaxed;   // affine (Born) part, before relaxation
   double asymmetry;   // ||C - Cᵀ|| / ||C|| before symmetrisation
-  int max_iterations_used;  // most conjugate-gradient iterations over the 12 strained states
-  double worst_residual;  // largest final unbalanced-force ratio over the 12 relaxations
+  int max_iterations_used;  // most conjugate-gradient iterations over the 6 strain components
+  double worst_residual;  // largest final unbalanced-force ratio over the 6 relaxations
   bool negative_curvature;  // some relaxation met an unstable mode (StaticResult)
 };
 

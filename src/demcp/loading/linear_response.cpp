@@ -69,7 +69,7 @@ void HessianProduct::apply(const DofVector& v, DofVector& out) {
   out = -(plus_ - out) / (2 * h);
 }
 
-void HessianProduct::forces(const DofVector& v, double h, DofVector& out) {
+const System& HessianProduct::displaced(const DofVector& v, double h) {
   // Each product starts from the same state: restore what an evaluation reads and changes, the
   // positions and the bonds' incremental history (its outputs are overwritten); copying the whole
   // system would cost as much as the evaluation.
@@ -92,6 +92,11 @@ void HessianProduct::forces(const DofVector& v, double h, DofVector& out) {
   cpu::evaluate_manybody(work_);
   if (work_.model.contact.enabled) cpu::evaluate_contacts(work_);
   cpu::gather_forces(work_);
+  return work_;
+}
+
+void HessianProduct::forces(const DofVector& v, double h, DofVector& out) {
+  const Elements& e = displaced(v, h).elements;
   out.resize(size());
   for (std::size_t k = 0; k < free_.size(); ++k) {
     out.segment<3>(6 * k) = scale_.segment<3>(6 * k).cwiseProduct(e.force[free_[k]]);
@@ -139,9 +144,6 @@ void project_out(const std::vector<DofVector>& basis, DofVector& w) {
   for (const DofVector& q : basis) w -= q.dot(w) * q;
 }
 
-namespace {
-
-// Mean unbalanced force / mean bond force of a residual r = S f in scaled coordinates.
 double residual_ratio(const DofVector& r, const HessianProduct& A, double bond_force) {
   const std::vector<std::uint32_t>& free = A.free();
   if (free.empty() || !(bond_force > 0)) return 0.0;
@@ -157,15 +159,20 @@ double residual_ratio(const DofVector& r, const HessianProduct& A, double bond_f
   return sum / static_cast<double>(free.size()) / bond_force;
 }
 
-}  // namespace
+DofVector scaled_forces(const System& s, const HessianProduct& A, const std::vector<DofVector>& rigid) {
+  const std::vector<std::uint32_t>& free = A.free();
+  const DofVector& scale = A.scale();
+  DofVector r(A.size());
+  for (std::size_t k = 0; k < free.size(); ++k) {
+    r.segment<3>(6 * k) = scale.segment<3>(6 * k).cwiseProduct(s.elements.force[free[k]]);
+    r.segment<3>(6 * k + 3) = scale.segment<3>(6 * k + 3).cwiseProduct(s.elements.torque[free[k]]);
+  }
+  project_out(rigid, r);
+  return r;
+}
 
-StaticResult solve_static(System& s, const StaticSettings& settings) {
-  for (Vec3& v : s.elements.v) v.setZero();
-  for (Vec3& w : s.elements.omega) w.setZero();
-  if (!(s.dt > 0)) s.dt = 1.0;
-  evaluate_forces(s, true);
+DofVector jacobi_scale(const System& s) {
   const std::vector<std::uint32_t> free = free_elements(s);
-  // Jacobi: S = diag(K)^-1/2 from the element stiffness sums; an unknown without stiffness is left out.
   const ElementStiffness K = element_stiffness(s);
   DofVector scale(6 * free.size());
   for (std::size_t k = 0; k < free.size(); ++k) {
@@ -173,44 +180,58 @@ StaticResult solve_static(System& s, const StaticSettings& settings) {
     scale.segment<3>(6 * k).setConstant(kt > 0 ? 1.0 / std::sqrt(kt) : 0.0);
     scale.segment<3>(6 * k + 3).setConstant(kr > 0 ? 1.0 / std::sqrt(kr) : 0.0);
   }
+  return scale;
+}
+
+ConjugateGradientResult conjugate_gradient(HessianProduct& A, const std::vector<DofVector>& rigid, DofVector& r,
+                                           DofVector& y, double bond_force, double tolerance, int max_iterations) {
+  ConjugateGradientResult result;
+  y.setZero(A.size());
+  DofVector p = r, Ap;
+  double rr = r.dot(r);
+  while (result.iterations < max_iterations && residual_ratio(r, A, bond_force) > tolerance) {
+    A.apply(p, Ap);
+    project_out(rigid, Ap);
+    ++result.iterations;
+    // Curvature along p, relative to the preconditioned diagonal (order one): below 1e-9 p is a
+    // mechanism (e.g. shear of a simple cubic lattice without shear springs), whose force no
+    // linear solve balances, and the finite differences are noise there.
+    // Clearly negative curvature is an unstable mode, not a mechanism.
+    const double pAp = p.dot(Ap);
+    if (!(pAp > 1e-9 * p.squaredNorm())) {
+      result.negative_curvature = pAp < -1e-9 * p.squaredNorm();
+      break;
+    }
+    const double alpha = rr / pAp;
+    y += alpha * p;
+    r -= alpha * Ap;
+    const double rr_next = r.dot(r);
+    p = r + (rr_next / rr) * p;
+    rr = rr_next;
+  }
+  return result;
+}
+
+StaticResult solve_static(System& s, const StaticSettings& settings) {
+  for (Vec3& v : s.elements.v) v.setZero();
+  for (Vec3& w : s.elements.omega) w.setZero();
+  if (!(s.dt > 0)) s.dt = 1.0;
+  evaluate_forces(s, true);
+  const std::vector<std::uint32_t> free = free_elements(s);
+  const DofVector scale = jacobi_scale(s);
   StaticResult result{0, s.measures.unbalanced_ratio(), false};
   constexpr int max_passes = 8;
-  DofVector y, r, p, Ap;
+  DofVector y;
   for (int pass = 0; pass < max_passes && result.residual > settings.tolerance &&
                      result.iterations < settings.max_iterations;
        ++pass) {
     HessianProduct A(s, scale, settings.displacement);
     const std::vector<DofVector> rigid = rigid_modes(s, A);
-    const double bond_force = s.measures.mean_bond_force;
-    r.resize(A.size());
-    for (std::size_t k = 0; k < free.size(); ++k) {
-      r.segment<3>(6 * k) = scale.segment<3>(6 * k).cwiseProduct(s.elements.force[free[k]]);
-      r.segment<3>(6 * k + 3) = scale.segment<3>(6 * k + 3).cwiseProduct(s.elements.torque[free[k]]);
-    }
-    project_out(rigid, r);
-    y.setZero(A.size());
-    p = r;
-    double rr = r.dot(r);
-    while (result.iterations < settings.max_iterations && residual_ratio(r, A, bond_force) > settings.tolerance) {
-      A.apply(p, Ap);
-      project_out(rigid, Ap);
-      ++result.iterations;
-      // Curvature along p, relative to the preconditioned diagonal (order one): below 1e-9 p is a
-      // mechanism (e.g. shear of a simple cubic lattice without shear springs), whose force no
-      // linear solve balances, and the finite differences are noise there.
-      // Clearly negative curvature is an unstable mode, not a mechanism.
-      const double pAp = p.dot(Ap);
-      if (!(pAp > 1e-9 * p.squaredNorm())) {
-        result.negative_curvature = result.negative_curvature || pAp < -1e-9 * p.squaredNorm();
-        break;
-      }
-      const double alpha = rr / pAp;
-      y += alpha * p;
-      r -= alpha * Ap;
-      const double rr_next = r.dot(r);
-      p = r + (rr_next / rr) * p;
-      rr = rr_next;
-    }
+    DofVector r = scaled_forces(s, A, rigid);
+    const ConjugateGradientResult cg = conjugate_gradient(A, rigid, r, y, s.measures.mean_bond_force,
+                                                          settings.tolerance, settings.max_iterations - result.iterations);
+    result.iterations += cg.iterations;
+    result.negative_curvature = result.negative_curvature || cg.negative_curvature;
     const System before = s;
     // Apply u = S y as one increment, as a time step would (rotation through ω dt); then evaluate
     // again at rest so the torques carry no damping of that rotation.

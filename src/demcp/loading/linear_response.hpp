@@ -38,6 +38,10 @@ class HessianProduct {
 
   void apply(const DofVector& v, DofVector& out);
 
+  // The scratch system with the free elements displaced to q = h S v from the reference (rotations
+  // through the bonds' incremental history, as a time step applies them) and its forces evaluated.
+  const System& displaced(const DofVector& v, double h);
+
  private:
   void forces(const DofVector& v, double h, DofVector& out);  // S (f, t) at q = h S v
 
@@ -51,6 +55,29 @@ class HessianProduct {
 // rigid translations (and, for an open body, the 3 rigid rotations).
 std::vector<DofVector> rigid_modes(const System& s, const HessianProduct& A);
 void project_out(const std::vector<DofVector>& basis, DofVector& w);
+
+// S (f, t) of the free elements of `s` as they are, rigid modes projected out: the right-hand side
+// of a static solve in the scaled coordinates.
+DofVector scaled_forces(const System& s, const HessianProduct& A, const std::vector<DofVector>& rigid);
+
+// Jacobi scaling S = diag(K)^-1/2 from the element stiffness sums, 6 per free element; an unknown
+// without stiffness gets 0 (it is left out).
+DofVector jacobi_scale(const System& s);
+
+struct ConjugateGradientResult {
+  int iterations = 0;
+  bool negative_curvature = false;  // a search direction lowered the energy
+};
+
+// Solves A y = r by conjugate gradient from y = 0 in the rigid modes' complement, until the mean
+// unbalanced force of the residual over `bond_force` is below `tolerance` or after `max_iterations`;
+// stops early on a direction without curvature (a mechanism, or an unstable mode). On return r is the
+// residual r - A y.
+ConjugateGradientResult conjugate_gradient(HessianProduct& A, const std::vector<DofVector>& rigid, DofVector& r,
+                                           DofVector& y, double bond_force, double tolerance, int max_iterations);
+
+// Mean unbalanced force / mean bond force of a residual r = S f in the scaled coordinates.
+double residual_ratio(const DofVector& r, const HessianProduct& A, double bond_force);
 
 struct StaticSettings {
   double tolerance = 1e-8;    // stop at mean unbalanced force / mean bond force below this
