@@ -22,6 +22,11 @@ BondStiffness bond_stiffness(const System& s, std::uint32_t a, std::uint32_t b, 
     return std::pair{direction_factor(m.normal_law, n_crystal), direction_factor(m.shear_law, n_crystal)};
   };
   const std::int32_t ga = s.elements.grain[a], gb = s.elements.grain[b];
+  if (gb != ga && m.boundary_bonds == Model::BoundaryBonds::contact_grain) {
+    // The contact point lies R + gap/2 from either centre: nearer the smaller element's (a on a tie).
+    const auto [fn, fs] = factors(s.elements.radius[b] < s.elements.radius[a] ? gb : ga);
+    return {kn0 * fn, ks0 * fs};
+  }
   auto [fn, fs] = factors(ga);
   if (gb != ga) {
     const auto [fn_b, fs_b] = factors(gb);

@@ -57,7 +57,8 @@ void build_adjacency(System& s);
 BondAdjacency bond_adjacency(std::size_t n, const std::vector<std::uint32_t>& i, const std::vector<std::uint32_t>& j);
 
 // Per-area stiffnesses of a bond along lab direction n between elements a and b (MODEL.md §4):
-// k̄n = Ē/(Ra+Rb) times the direction factor, averaged over the two grains at a grain boundary.
+// k̄n = Ē/(Ra+Rb) times the direction factor; at a grain boundary as grains.boundary_bonds says
+// (Model::boundary_bonds).
 struct BondStiffness {
   double kn, ks;
 };

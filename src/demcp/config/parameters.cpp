@@ -162,6 +162,14 @@ const std::vector<ParamSpec>& parameter_table() {
       {.key = "grains.orientation", .type = choice, .default_value = "random",
        .choices = {"random", "fixed"},
        .doc = "Grain orientations: uniformly random, or every grain at grains.euler_deg."},
+      {.key = "grains.boundary_bonds", .type = choice, .default_value = "mean",
+       .choices = {"mean", "contact_grain"},
+       .doc = "Direction law of a bond between two grains: mean, the mean of both grains' factors "
+              "(MODEL.md §4); contact_grain, the factors of the grain whose element centre is nearer "
+              "the bond's contact point (the smaller element), so every bond keeps a crystal's full "
+              "anisotropy. A polycrystal's relaxed K and G reach the single crystal's and the "
+              "Hashin-Shtrikman bounds with contact_grain; mean makes them about 1 % stiffer at 80-270 "
+              "elements per grain (README)."},
       {.key = "grains.euler_deg", .type = real_list, .unit = "deg", .default_value = "[0, 0, 0]",
        .list_length = 3,
        .doc = "Bunge Euler angles (φ1, Φ, φ2) used when grains.orientation is fixed."},
@@ -269,15 +277,19 @@ const std::vector<ParamSpec>& parameter_table() {
       {.key = "checkpoint.keep", .type = integer, .default_value = "2", .min = 1,
        .doc = "Number of most recent checkpoints kept."},
 
+      {.key = "elastic.cell_elements", .type = integer, .default_value = "1200", .min = 8,
+       .doc = "Elements in the periodic cell of `demcp elastic` and `demcp fit` (a random packing "
+              "whose specimen.size is not set). A polycrystal's K and G need a few hundred elements "
+              "per grain to relax as a continuum does."},
       {.key = "elastic.strain", .type = real, .default_value = "1e-5", .min = 0,
        .min_exclusive = true,
        .doc = "Amplitude h of the ±h affine strains of the elastic probe (THEORY.md §4)."},
       {.key = "elastic.relax_tolerance", .type = real, .default_value = "1e-8", .min = 0,
        .min_exclusive = true,
-       .doc = "The elastic probe relaxes each strained state (static conjugate-gradient solve) until "
+       .doc = "The elastic probe relaxes each strain component (static conjugate-gradient solve) until "
               "the unbalanced-force ratio is below this."},
       {.key = "elastic.max_iterations", .type = integer, .default_value = "20000", .min = 1,
-       .doc = "Most conjugate-gradient iterations per strained state of the elastic probe."},
+       .doc = "Most conjugate-gradient iterations per strain component of the elastic probe."},
   };
   return table;
 }

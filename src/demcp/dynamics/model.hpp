@@ -71,6 +71,9 @@ struct Model {
   DirectionLaw normal_law;  // direction factor of k̄n in the crystal frame (MODEL.md §4)
   DirectionLaw shear_law;   // direction factor of k̄s
   std::vector<Mat3> grain_g;  // per grain: sample -> crystal rotation g
+  // A bond between two grains: the mean of both grains' direction factors (MODEL.md §4), or the
+  // factors of the grain of the element whose centre is nearer the bond's contact point.
+  enum class BoundaryBonds : std::uint8_t { mean, contact_grain } boundary_bonds = BoundaryBonds::mean;
   double density = 8370.0;
 };
 

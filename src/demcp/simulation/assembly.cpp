@@ -114,6 +114,8 @@ Model model_from_config(const Config& c) {
   m.contact.modulus = c.get_real("contact.modulus");
   m.normal_law = direction_law_from_config(c, "anisotropy.normal");
   m.shear_law = direction_law_from_config(c, "anisotropy.shear");
+  m.boundary_bonds =
+      c.get_string("grains.boundary_bonds") == "mean" ? Model::BoundaryBonds::mean : Model::BoundaryBonds::contact_grain;
   m.density = c.get_real("material.density");
   return m;
 }

@@ -28,7 +28,7 @@ struct ElasticReport {
   CubicFit crystal;  // cubic fit of C_sample rotated into grain 0's crystal frame
   Isotropic iso;     // isotropic projection of C_sample (polycrystals)
   double asymmetry;  // ||C - C^T|| / ||C|| before symmetrisation
-  int relax_iterations;   // most conjugate-gradient iterations over the 12 strained states
+  int relax_iterations;   // most conjugate-gradient iterations over the 6 strain components
   double relax_residual;  // largest final unbalanced-force ratio
   bool relaxed;  // every relaxation ended on its tolerance or a plateau, none on elastic.max_iterations or
                  // an unstable mode: C is the relaxed stiffness
@@ -39,10 +39,9 @@ struct ElasticReport {
 };
 
 // The configuration the probe runs: `config` with specimen.shape = periodic and, unless the user set
-// specimen.size, a cubic cell holding about probe_elements elements of the configured radii and
-// porosity (≈1200: one probe then takes seconds on one core).
-inline constexpr int kProbeElements = 1200;
-Config probe_config(const Config& config, int probe_elements = kProbeElements);
+// specimen.size, a cubic cell holding about elastic.cell_elements elements of the configured radii
+// and porosity (default 1 200: one probe then takes about a second on one core).
+Config probe_config(const Config& config);
 
 // The probe settings of the elastic.* keys.
 ProbeSettings probe_settings(const Config& config);

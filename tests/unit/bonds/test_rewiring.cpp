@@ -8,6 +8,7 @@
 
 #include "../../support/systems.hpp"
 #include "demcp/backend/cpu.hpp"
+#include "demcp/bonds/network.hpp"
 #include "demcp/bonds/rewiring.hpp"
 #include "demcp/crystal/orientation.hpp"
 #include "demcp/dynamics/step.hpp"
@@ -114,4 +115,23 @@ TEST(Rewiring, OffCreatesNothing) {
   step(sc.s, false);
   EXPECT_EQ(sc.s.bonds.size(), 2u);
   EXPECT_EQ(sc.s.counters.created, 0u);
+}
+
+// The stiffness every new, re-formed or rewired bond gets across a grain boundary (bonds/network.cpp):
+// the mean of both grains' laws, or with contact_grain the law of the grain whose element centre is
+// nearer the contact point, R + gap/2 from either centre: the smaller element's (the first on a tie).
+TEST(Rewiring, BoundaryBondTakesTheMeanOrTheContactGrainsLaw) {
+  Scene sc = scene();
+  System& s = sc.s;
+  const double in0 = harmonic(s.model.grain_g[0] * sc.n), in1 = harmonic(s.model.grain_g[1] * sc.n);
+  const double kn0 = 1.0 / (2 * R);
+  EXPECT_NEAR(bond_stiffness(s, 2, 3, sc.n).kn, kn0 * 0.5 * (in0 + in1), 1e-12 * kn0);
+  s.model.boundary_bonds = Model::BoundaryBonds::contact_grain;
+  EXPECT_NEAR(bond_stiffness(s, 2, 3, sc.n).kn, kn0 * in0, 1e-12 * kn0);
+  EXPECT_NEAR(bond_stiffness(s, 0, 1, sc.n).kn, kn0 * in0, 1e-12 * kn0);  // within a grain: its own law
+  s.elements.radius[3] = 0.9 * R;
+  const double kn0_small = 1.0 / (1.9 * R);
+  EXPECT_NEAR(bond_stiffness(s, 2, 3, sc.n).kn, kn0_small * in1, 1e-12 * kn0);
+  EXPECT_NEAR(bond_stiffness(s, 3, 2, sc.n).kn, kn0_small * in1, 1e-12 * kn0);
+  EXPECT_GT(std::abs(in1 - in0), 0.05);  // the two grains' laws differ along n
 }
