@@ -15,8 +15,14 @@ function(demcp_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   demcp_target_options(${name})
   target_compile_definitions(${name} PRIVATE DEMCP_TEST_BINARY="$<TARGET_FILE:demcp>")
+  # ctest -j runs one test per core: the minutes-long tests on several threads each would only
+  # oversubscribe the cores (the thread-count checks among them set their threads themselves).
+  set(threads "")
+  if(T_LABEL STREQUAL "long")
+    set(threads "OMP_NUM_THREADS=set:1")
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${T_LABEL}
-    ENVIRONMENT "DEMCP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "DEMCP_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ENVIRONMENT_MODIFICATION "${threads}")
 endfunction()
 # Each area keeps its own list of tests in tests/<kind>/<area>.cmake.
 file(GLOB _test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cmake)

@@ -170,6 +170,38 @@ TEST(Anisotropy, PolycrystalHomogenisation) {
   RecordProperty("poly_G_over_HS_upper", fmt::format("{:.4f}", rp.iso.G / bounds.G_hs_upper));
 }
 
+// The Hashin–Shtrikman window (THEORY.md §3) at a grain size the pair model can relax in: 100 random
+// grains of about 270 elements each (a 27 000-element cell) against the single crystal of the same
+// model on the same packing. Packing noise at this cell, seeds 1-3: 0.43 % (1 sigma) on K and on G_HS+
+// of the single crystal; K of the polycrystal minus K of the single crystal +0.14, +0.08, +0.03 %, G
+// of the polycrystal +0.15, -0.01, +0.11 % beyond G_HS+ (this model's window is 0.12 % wide).
+// With grains.boundary_bonds = contact_grain every bond keeps one crystal's full anisotropy; the mean
+// rule of MODEL.md §4 makes boundary bonds less anisotropic, so the packing relaxes less there and the
+// polycrystal comes out stiffer than the bounds (K +0.8 %, G 0.8 % above G_HS+ on seed 1).
+TEST(Anisotropy, PolycrystalInsideHashinShtrikmanBounds) {
+  const PairModel model = pair_family(AxisSet::u111, 2.0, 200e9, 2.5);
+  const auto report = [&](int grains, const char* boundary_bonds) {
+    const Config c = default_config({"elastic.cell_elements=27000", fmt::format("grains.count={}", grains),
+                                     fmt::format("grains.boundary_bonds={}", boundary_bonds)});
+    return elastic_report(with_pair_model(c, model));
+  };
+  constexpr double noise = 0.0043;
+  const ElasticReport single = report(1, "contact_grain");
+  const ElasticReport poly = report(100, "contact_grain");
+  const ElasticReport poly_mean = report(100, "mean");
+  ASSERT_GE(poly.elements, 100u * 250u);
+  const CubicBounds bounds = cubic_polycrystal_bounds(single.crystal.C11, single.crystal.C12, single.crystal.C44);
+  std::printf("single K %.3f GPa, HS %.3f-%.3f GPa; contact_grain K %.3f G %.3f; mean K %.3f G %.3f\n",
+              bounds.K * 1e-9, bounds.G_hs_lower * 1e-9, bounds.G_hs_upper * 1e-9, poly.iso.K * 1e-9,
+              poly.iso.G * 1e-9, poly_mean.iso.K * 1e-9, poly_mean.iso.G * 1e-9);
+  EXPECT_NEAR(poly.iso.K / bounds.K, 1.0, noise);
+  EXPECT_GT(poly.iso.G, bounds.G_hs_lower * (1.0 - noise));
+  EXPECT_LT(poly.iso.G, bounds.G_hs_upper * (1.0 + noise));
+  EXPECT_NEAR(poly.crystal.zener, 1.0, 2 * noise);  // isotropic
+  EXPECT_GT(poly_mean.iso.K, bounds.K * (1.0 + noise));
+  EXPECT_GT(poly_mean.iso.G, bounds.G_hs_upper * (1.0 + noise));
+}
+
 TEST(Anisotropy, MaterialTable) {
   point_at_source_data();
   // Values of data/cubic_elastic_constants.csv (THEORY.md §1.7: Cu, Simmons & Wang / Hirth & Lothe).
@@ -260,13 +292,19 @@ TEST(Anisotropy, DomainMapObeysThePairwiseBound) {
   EXPECT_LT(probe.C44, twin->C44);
 }
 
-// The whole reference table at the default probe cell (about 10 minutes on one core):
-// scripts/fit_all_materials.sh runs it and prints target vs achieved for every material.
-TEST(Anisotropy, DISABLED_FitAllMaterials) {
+// The whole reference table at the default probe cell (about 2 minutes on one core;
+// scripts/fit_all_materials.sh prints the table). Reached within 5 %: every material that meets the
+// pairwise model's necessary condition C12 <= C44 (THEORY.md §1.4) with a Zener ratio inside the
+// range the fit's family reaches on this cell (0.69, Cr and NaCl, to 1.83, GaAs). Marked unreachable
+// with the reason named: positive Cauchy pressure beyond what relaxation gives (C12/C44 >= 2; the
+// nearest points found reach 1.0-1.8) and Zener ratios far outside that range (Li, Na, CuZn above 8,
+// KCl 0.38).
+TEST(Anisotropy, FitAllMaterials) {
   point_at_source_data();
   const Config base = default_config({});
   std::printf("%-18s %8s %8s %8s | %8s %8s %8s | %7s %7s %7s | %s\n", "id", "C11", "C12", "C44", "C11_fit", "C12_fit",
               "C44_fit", "e11%", "e12%", "e44%", "reachable / reason");
+  int inside = 0, cauchy = 0, zener_out = 0;
   for (const MaterialEntry& m : material_table()) {
     const FitResult r = fit_pair_model(m.constants, base);
     std::printf("%-18s %8.1f %8.1f %8.1f | %8.1f %8.1f %8.1f | %+7.1f %+7.1f %+7.1f | %s\n", m.id.c_str(),
@@ -274,5 +312,25 @@ TEST(Anisotropy, DISABLED_FitAllMaterials) {
                 r.achieved.C12 * 1e-9, r.achieved.C44 * 1e-9, 100 * r.rel_error[0], 100 * r.rel_error[1],
                 100 * r.rel_error[2], r.reachable ? "yes" : ("no: " + r.reason).c_str());
     std::fflush(stdout);
+    const CubicTarget& t = m.constants;
+    const double zener = 2 * t.C44 / (t.C11 - t.C12);
+    if (t.C12 <= t.C44 && zener >= 0.69 && zener <= 1.83) {
+      ++inside;
+      EXPECT_TRUE(r.reachable) << m.id << ": " << r.reason;
+      for (double e : r.rel_error) EXPECT_LE(std::abs(e), 0.05) << m.id;
+    }
+    if (t.C12 >= 2 * t.C44) {
+      ++cauchy;
+      EXPECT_FALSE(r.reachable) << m.id;
+      EXPECT_NE(r.reason.find("Cauchy"), std::string::npos) << m.id << ": " << r.reason;
+    }
+    if (zener > 8 || zener < 0.4) {
+      ++zener_out;
+      EXPECT_FALSE(r.reachable) << m.id;
+      EXPECT_NE(r.reason.find("Zener"), std::string::npos) << m.id << ": " << r.reason;
+    }
   }
+  EXPECT_EQ(inside, 10);
+  EXPECT_EQ(cauchy, 8);     // Al, Au, Ag, Pb, Pt, Pd, Nb, V
+  EXPECT_EQ(zener_out, 4);  // Li, Na, CuZn, KCl
 }

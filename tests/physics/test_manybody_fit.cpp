@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: MIT
 // `demcp fit --model manybody` (THEORY.md §2.3) on the default random packing: every metal of the
 // reference table within 2 % on C11, C12 and C44 and stable; a random Cu polycrystal of 100 grains
-// with the fitted parameters inside the Hashin–Shtrikman bounds (THEORY.md §3, §8 T11); an undamped
-// run of the fitted crystal conserving energy.
+// with the parameters the fit found for Cu (examples/copper/cu_polycrystal.yaml) inside the
+// Hashin–Shtrikman bounds (THEORY.md §3, §8 T11); an undamped run of the fitted crystal conserving energy.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
+#include <string>
 
 #include "demcp/backend/cpu.hpp"
 #include "demcp/dynamics/step.hpp"
@@ -17,6 +19,12 @@
 using namespace demcp;
 
 namespace {
+
+// Ctest sets DEMCP_SOURCE_DIR; run by hand, the source tree this test was built from.
+std::string source_dir() {
+  const char* source = std::getenv("DEMCP_SOURCE_DIR");
+  return source != nullptr ? source : DEMCP_SOURCE_DIR_DEFAULT;
+}
 
 std::vector<std::string> as_overrides(const std::vector<std::pair<std::string, std::string>>& settings) {
   std::vector<std::string> out;
@@ -62,24 +70,28 @@ void expect_metals_fitted(const std::vector<std::string>& ids) {
 // ratio C12/C44 up to 4.7), each fitted to 2 % and stable: about 3 minutes on 2 cores with the static probe.
 TEST(ManyBodyFit, EveryMetalOfTheTableWithinTwoPercent) { expect_metals_fitted({}); }
 
-// Not yet met, so not run by default (issue #4): with 12 elements per grain (the 1200-element cell) G is
-// 51.5 GPa, above G_HS+ (the grains are too coarse to relax as a continuum polycrystal does). Fitted on
-// the 1 200-element cell and probed on 8 000 elements, K is 129.8 GPa (5.3 % low: the fit's cell size).
-// Fitted on an 8 000-element cell itself (12 min on one core) and probed there with 100 grains (80 per
-// grain): K 137.15 GPa (+0.06 %), G 50.06 GPa, 1.2 % above G_HS+.
-TEST(ManyBodyFit, DISABLED_CopperPolycrystalInsideHashinShtrikmanBounds) {
-  const FitResult& fit = copper_fit();
-  ASSERT_TRUE(fit.reachable) << fit.reason;
-  std::vector<std::string> overrides = as_overrides(fit.settings);
-  overrides.push_back("grains.count=100");
-  const Config c = probe_config(default_config(overrides), 8000);
-  const Assembly a = build_assembly(c);
-  const ElasticReport r = measure_elastic(a.system, probe_settings(c));
-  std::printf("Cu polycrystal: %zu elements, 100 grains, K %.2f GPa, G %.2f GPa (HS %.2f-%.2f), residual %.3g\n",
-              r.elements, r.iso.K * 1e-9, r.iso.G * 1e-9, 45.96, 49.45, r.crystal.residual);
-  EXPECT_NEAR(r.iso.K, 137.07e9, 0.02 * 137.07e9);
-  EXPECT_GE(r.iso.G, 45.96e9);
-  EXPECT_LE(r.iso.G, 49.45e9);
+// A random Cu polycrystal (THEORY.md §3, §8 T11: K 137.07 GPa, G_HS in [45.96, 49.45] GPa) with the
+// parameters of examples/copper/cu_polycrystal.yaml, which `demcp fit --model manybody --material cu`
+// found on an 8 000-element single-crystal cell. First the single crystal of those parameters on that
+// cell is Cu (each constant within the fit's 2 %), then 100 grains on a 27 000-element cell (270
+// elements per grain) give K within 2 % and G inside the bounds. Grains of 80 elements (the 8 000 cell)
+// relax too little: G 50.06 GPa, 1.2 % above G_HS+; 12 elements per grain give 51.5 GPa.
+TEST(ManyBodyFit, CopperPolycrystalInsideHashinShtrikmanBounds) {
+  const std::string example = source_dir() + "/examples/copper/cu_polycrystal.yaml";
+  const CubicTarget cu = material_constants("cu");
+  const ElasticReport crystal = elastic_report(load_config(example, {"grains.count=1", "elastic.cell_elements=8000"}));
+  EXPECT_NEAR(crystal.crystal.C11 / cu.C11, 1.0, 0.02);
+  EXPECT_NEAR(crystal.crystal.C12 / cu.C12, 1.0, 0.02);
+  EXPECT_NEAR(crystal.crystal.C44 / cu.C44, 1.0, 0.02);
+  const ElasticReport r = elastic_report(load_config(example, {}));
+  const CubicBounds bounds = cubic_polycrystal_bounds(cu.C11, cu.C12, cu.C44);
+  std::printf("Cu polycrystal: %zu elements, K %.2f GPa, G %.2f GPa (HS %.2f-%.2f), %d CG iterations\n", r.elements,
+              r.iso.K * 1e-9, r.iso.G * 1e-9, bounds.G_hs_lower * 1e-9, bounds.G_hs_upper * 1e-9, r.relax_iterations);
+  ASSERT_TRUE(r.relaxed);
+  EXPECT_GE(r.elements, 100u * 250u);
+  EXPECT_NEAR(r.iso.K / bounds.K, 1.0, 0.02);
+  EXPECT_GE(r.iso.G, bounds.G_hs_lower);
+  EXPECT_LE(r.iso.G, bounds.G_hs_upper);
 }
 
 TEST(ManyBodyFit, FittedCopperUndampedRunConservesEnergy) {
