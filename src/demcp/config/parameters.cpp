@@ -159,9 +159,18 @@ const std::vector<ParamSpec>& parameter_table() {
        .doc = "Number of grains, Voronoi cells from random seeds; 1 is a single crystal."},
       {.key = "grains.tess_file", .type = string, .default_value = "",
        .doc = "Neper .tess file with the grain seeds and orientations; empty: random seeds."},
+      {.key = "grains.mean_size", .type = real, .unit = "m", .default_value = "0", .min = 0,
+       .doc = "Mean grain size, the diameter of the sphere of a grain's mean volume: the number of "
+              "grains is the volume of the elements' bounding box over that volume (at least 1); 0 "
+              "uses grains.count. Give one of the two."},
       {.key = "grains.orientation", .type = choice, .default_value = "random",
-       .choices = {"random", "fixed"},
-       .doc = "Grain orientations: uniformly random, or every grain at grains.euler_deg."},
+       .choices = {"random", "fixed", "file"},
+       .doc = "Grain orientations: uniformly random, every grain at grains.euler_deg, or one per "
+              "grain from grains.orientation_file."},
+      {.key = "grains.orientation_file", .type = string, .default_value = "",
+       .doc = "CSV with one orientation per grain, in grain order: header phi1, Phi, phi2 (Bunge "
+              "Euler angles, degrees) or w, x, y, z (unit quaternion, w first; passive, DAMASK "
+              "convention). Used when grains.orientation is file."},
       {.key = "grains.boundary_bonds", .type = choice, .default_value = "mean",
        .choices = {"mean", "contact_grain"},
        .doc = "Direction law of a bond between two grains: mean, the mean of both grains' factors "

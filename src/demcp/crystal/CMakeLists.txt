@@ -6,4 +6,5 @@ demcp_add_component(crystal SOURCES
   direction_stiffness.cpp
   grains.cpp
   neper_tess.cpp
+  orientation_file.cpp
 )

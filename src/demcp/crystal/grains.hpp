@@ -35,4 +35,10 @@ struct Tessellation {
 // the line and what was expected.
 Tessellation read_neper_tess(const std::string& path);
 
+// Orientations of the grains, one per data line in grain order, from a CSV (or blank-separated) file
+// whose header names phi1, Phi, phi2 (Bunge Euler angles in degrees) or w, x, y, z (a unit quaternion,
+// w first), in this code's passive convention (orientation.hpp); '#' lines are comments. A malformed
+// file throws InputError naming the file and the line.
+std::vector<Quat> read_orientation_file(const std::string& path);
+
 }  // namespace demcp

@@ -241,18 +241,33 @@ Assembly build_assembly(const Config& c) {
     weights = t.weights;
     orientations = t.orientations;
   } else {
-    const int count = static_cast<int>(c.get_int("grains.count"));
     Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
     for (const Vec3& p : e.x) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
+    int count = static_cast<int>(c.get_int("grains.count"));
+    if (const double size = c.get_real("grains.mean_size"); size > 0) {
+      if (c.is_set_by_user("grains.count"))
+        throw InputError("keys 'grains.count' and 'grains.mean_size': give one of them, not both");
+      // Seeds are uniform in the bounding box, so a grain's mean volume is the box's over the count.
+      const double grain_volume = M_PI / 6.0 * size * size * size;
+      count = static_cast<int>(std::max(1.0, std::round((hi - lo).prod() / grain_volume)));
+    }
     seeds = count > 1 ? random_grain_seeds(count, lo, hi, seed) : std::vector<Vec3>{Vec3::Zero()};
-    const bool fixed = c.get_string("grains.orientation") == "fixed";
+    const std::string how = c.get_string("grains.orientation");
+    if (how == "file") {
+      const std::string file = resolve_path(c, "grains.orientation_file");
+      if (file.empty()) throw InputError("key 'grains.orientation_file': grains.orientation is file, but no file is given");
+      orientations = read_orientation_file(file);
+      if (orientations.size() != seeds.size())
+        throw InputError(fmt::format("{}: {} orientations for {} grains (key 'grains.orientation_file')", file,
+                                     orientations.size(), seeds.size()));
+    }
     const auto& eu = c.get_real_list("grains.euler_deg");
-    for (std::size_t g = 0; g < seeds.size(); ++g)
-      orientations.push_back(fixed ? quat_from_bunge(eu[0] * M_PI / 180, eu[1] * M_PI / 180, eu[2] * M_PI / 180)
-                                   : random_orientation(seed, g));
+    for (std::size_t g = orientations.size(); g < seeds.size(); ++g)
+      orientations.push_back(how == "fixed" ? quat_from_bunge(eu[0] * M_PI / 180, eu[1] * M_PI / 180, eu[2] * M_PI / 180)
+                                            : random_orientation(seed, g));
   }
   if (seeds.size() > 1) {
     const std::vector<int> grain = assign_grains(e.x, seeds, weights);

@@ -513,6 +513,8 @@ Config fit_cell_config(const Config& base) {
   Config c = probe_config(base);
   const Origin origin{"demcp fit", 0, 0};
   if (c.get_int("grains.count") != 1) c.set("grains.count", "1", origin);
+  if (c.get_real("grains.mean_size") > 0) c.set("grains.mean_size", "0", origin);
+  if (c.get_string("grains.orientation") == "file") c.set("grains.orientation", "random", origin);
   return c;
 }
 

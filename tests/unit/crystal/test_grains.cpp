@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <numbers>
 #include <string>
@@ -168,10 +169,13 @@ TEST(NeperTess, OrientationDescriptors) {
   }
 }
 
-// The error names the file and the line, and says what was expected.
-void expect_input_error(const std::string& path, const std::string& where, const std::string& what) {
+// The error of `read` (a .tess file by default) names the file and the line, and says what was expected.
+void expect_input_error(const std::string& path, const std::string& where, const std::string& what,
+                        const std::function<void(const std::string&)>& read = [](const std::string& p) {
+                          read_neper_tess(p);
+                        }) {
   try {
-    read_neper_tess(path);
+    read(path);
     ADD_FAILURE() << "no InputError for " << path;
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -202,6 +206,37 @@ TEST(NeperTess, MalformedFilesNameFileLineAndExpectation) {
   expect_input_error(write_file("noseed", no_seed), "12", "*seed");
   expect_input_error(write_file("fmt", "***tess\n **format\n   3.4\n"), "3", "format version 2.x");
   EXPECT_THROW(read_neper_tess("/nonexistent/demcp.tess"), InputError);
+}
+
+// grains.orientation_file: Bunge angles in degrees or unit quaternions (w first), one per grain, in
+// the same passive convention as the rest of the code (orientation.hpp, DAMASK).
+TEST(OrientationFile, EulerDegreesAndQuaternionsInGrainOrder) {
+  constexpr double deg = std::numbers::pi / 180.0;
+  const std::vector<Quat> eu = read_orientation_file(
+      write_file("ori_euler", "# grain orientations\nphi1,Phi,phi2\n10,20,30\n\n200, 90, 45\n"));
+  ASSERT_EQ(eu.size(), 2u);
+  EXPECT_LT((sample_to_crystal(eu[0]) - sample_to_crystal(quat_from_bunge(10 * deg, 20 * deg, 30 * deg))).norm(), 1e-14);
+  EXPECT_LT((sample_to_crystal(eu[1]) - sample_to_crystal(quat_from_bunge(200 * deg, 90 * deg, 45 * deg))).norm(), 1e-14);
+  // Columns by name, in any order; a 90 degree passive rotation about z and its negated twin.
+  const double c = std::cos(std::numbers::pi / 4), sn = std::sin(std::numbers::pi / 4);
+  const std::vector<Quat> qu = read_orientation_file(write_file(
+      "ori_quat", fmt::format("x y z w\n0 0 {0:.17g} {1:.17g}\n0 0 {2:.17g} {3:.17g}\n", sn, c, -sn, -c)));
+  ASSERT_EQ(qu.size(), 2u);
+  EXPECT_LT((sample_to_crystal(qu[0]) - passive_z(std::numbers::pi / 2)).norm(), 1e-14);
+  EXPECT_GE(qu[1].w(), 0.0);  // stored with w >= 0, the same rotation
+  EXPECT_LT((sample_to_crystal(qu[1]) - passive_z(std::numbers::pi / 2)).norm(), 1e-14);
+}
+
+TEST(OrientationFile, MalformedFilesNameFileAndLine) {
+  const auto expect_error = [](const std::string& path, const std::string& where, const std::string& what) {
+    expect_input_error(path, where, what, [](const std::string& p) { read_orientation_file(p); });
+  };
+  expect_error(write_file("ori_header", "a,b,c\n1,2,3\n"), "1", "phi1, Phi, phi2");
+  expect_error(write_file("ori_short", "phi1,Phi,phi2\n1,2,3\n4,5\n"), "3", "expected 3 columns, found 2");
+  expect_error(write_file("ori_nan", "phi1,Phi,phi2\n1,2x,3\n"), "2", "'2x' (column 2) is not a number");
+  expect_error(write_file("ori_norm", "w,x,y,z\n1,0,0,0\n0.5,0,0,0\n"), "3", "not a unit quaternion");
+  expect_error(write_file("ori_key", "w,x,y,z\n2,0,0,0\n"), "2", "(key 'grains.orientation_file')");
+  EXPECT_THROW(read_orientation_file("/nonexistent/orientations.csv"), InputError);
 }
 
 }  // namespace
