@@ -101,7 +101,7 @@ TEST(StaticSolver, RelaxationLowersTheStiffness) {
 TEST(StaticSolver, ProbeSaysWhenItsRelaxationWasCutShort) {
   const System cell = random_cell();
   ProbeSettings few;
-  few.max_iterations = 5;  // the default cell needs about 85
+  few.max_iterations = 5;  // the default cell needs about 80 per strain component
   EXPECT_FALSE(measure_elastic(cell, few).relaxed);
   const ElasticReport full = measure_elastic(cell, ProbeSettings{});
   EXPECT_TRUE(full.relaxed);
@@ -109,7 +109,7 @@ TEST(StaticSolver, ProbeSaysWhenItsRelaxationWasCutShort) {
 }
 
 TEST(StaticSolver, SameBitsOnOneAndTwoThreads) {
-  // 864 elements: the probe's 12 states run in parallel, one per thread.
+  // 864 elements: the probe's 6 strain components run in parallel, one per thread.
   const System small = disordered_fcc(6);
   const StiffnessMeasurement m = probe_on_threads(small, 1);
   EXPECT_LT(m.C(3, 3), (1 - 1e-3) * m.C_unrelaxed(3, 3));  // the solver has work to do

@@ -90,17 +90,26 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
       evaluate_forces(s, true);
       return s;
     };
-    const System plus = strained(h), minus = strained(-h);
     Component& c = components[J];
-    c.affine = (voigt_stress(love_weber_stress(plus)) - voigt_stress(love_weber_stress(minus))) / (2 * h);
     HessianProduct A(rest, scale, StaticSettings{}.displacement);
     const std::vector<DofVector> rigid = rigid_modes(rest, A);
-    DofVector r = 0.5 * (scaled_forces(plus, A, rigid) - scaled_forces(minus, A, rigid)), y;
-    const ConjugateGradientResult cg = conjugate_gradient(A, rigid, r, y, plus.measures.mean_bond_force,
-                                                          settings.relax_tolerance, settings.max_iterations);
+    DofVector r, y;
+    double bond_force = 0;
+    {  // the strained copies are needed only for the affine stress and the right-hand side
+      const System plus = strained(h), minus = strained(-h);
+      c.affine = (voigt_stress(love_weber_stress(plus)) - voigt_stress(love_weber_stress(minus))) / (2 * h);
+      DofVector f_minus;
+      scaled_forces(plus, A, r);
+      scaled_forces(minus, A, f_minus);
+      r = 0.5 * (r - f_minus);
+      project_out(rigid, r);
+      bond_force = plus.measures.mean_bond_force;
+    }
+    const ConjugateGradientResult cg =
+        conjugate_gradient(A, rigid, r, y, bond_force, settings.relax_tolerance, settings.max_iterations);
     c.iterations = cg.iterations;
     c.negative_curvature = cg.negative_curvature;
-    c.residual = residual_ratio(r, A, plus.measures.mean_bond_force);
+    c.residual = residual_ratio(r, A, bond_force);
     const Vec6 relaxation_plus = voigt_stress(love_weber_stress(A.displaced(y, 1.0)));
     const Vec6 relaxation_minus = voigt_stress(love_weber_stress(A.displaced(y, -1.0)));
     c.relaxed = c.affine + (relaxation_plus - relaxation_minus) / (2 * h);

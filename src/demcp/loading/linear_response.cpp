@@ -95,14 +95,7 @@ const System& HessianProduct::displaced(const DofVector& v, double h) {
   return work_;
 }
 
-void HessianProduct::forces(const DofVector& v, double h, DofVector& out) {
-  const Elements& e = displaced(v, h).elements;
-  out.resize(size());
-  for (std::size_t k = 0; k < free_.size(); ++k) {
-    out.segment<3>(6 * k) = scale_.segment<3>(6 * k).cwiseProduct(e.force[free_[k]]);
-    out.segment<3>(6 * k + 3) = scale_.segment<3>(6 * k + 3).cwiseProduct(e.torque[free_[k]]);
-  }
-}
+void HessianProduct::forces(const DofVector& v, double h, DofVector& out) { scaled_forces(displaced(v, h), *this, out); }
 
 std::vector<DofVector> rigid_modes(const System& s, const HessianProduct& A) {
   const auto& free = A.free();
@@ -159,16 +152,14 @@ double residual_ratio(const DofVector& r, const HessianProduct& A, double bond_f
   return sum / static_cast<double>(free.size()) / bond_force;
 }
 
-DofVector scaled_forces(const System& s, const HessianProduct& A, const std::vector<DofVector>& rigid) {
+void scaled_forces(const System& s, const HessianProduct& A, DofVector& out) {
   const std::vector<std::uint32_t>& free = A.free();
   const DofVector& scale = A.scale();
-  DofVector r(A.size());
+  out.resize(A.size());
   for (std::size_t k = 0; k < free.size(); ++k) {
-    r.segment<3>(6 * k) = scale.segment<3>(6 * k).cwiseProduct(s.elements.force[free[k]]);
-    r.segment<3>(6 * k + 3) = scale.segment<3>(6 * k + 3).cwiseProduct(s.elements.torque[free[k]]);
+    out.segment<3>(6 * k) = scale.segment<3>(6 * k).cwiseProduct(s.elements.force[free[k]]);
+    out.segment<3>(6 * k + 3) = scale.segment<3>(6 * k + 3).cwiseProduct(s.elements.torque[free[k]]);
   }
-  project_out(rigid, r);
-  return r;
 }
 
 DofVector jacobi_scale(const System& s) {
@@ -227,7 +218,9 @@ StaticResult solve_static(System& s, const StaticSettings& settings) {
        ++pass) {
     HessianProduct A(s, scale, settings.displacement);
     const std::vector<DofVector> rigid = rigid_modes(s, A);
-    DofVector r = scaled_forces(s, A, rigid);
+    DofVector r;
+    scaled_forces(s, A, r);
+    project_out(rigid, r);
     const ConjugateGradientResult cg = conjugate_gradient(A, rigid, r, y, s.measures.mean_bond_force,
                                                           settings.tolerance, settings.max_iterations - result.iterations);
     result.iterations += cg.iterations;

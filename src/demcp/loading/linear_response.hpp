@@ -56,9 +56,8 @@ class HessianProduct {
 std::vector<DofVector> rigid_modes(const System& s, const HessianProduct& A);
 void project_out(const std::vector<DofVector>& basis, DofVector& w);
 
-// S (f, t) of the free elements of `s` as they are, rigid modes projected out: the right-hand side
-// of a static solve in the scaled coordinates.
-DofVector scaled_forces(const System& s, const HessianProduct& A, const std::vector<DofVector>& rigid);
+// out = S (f, t) of the free elements of `s` as they are, in A's scaled coordinates (A's unknowns).
+void scaled_forces(const System& s, const HessianProduct& A, DofVector& out);
 
 // Jacobi scaling S = diag(K)^-1/2 from the element stiffness sums, 6 per free element; an unknown
 // without stiffness gets 0 (it is left out).

@@ -263,11 +263,12 @@ Assembly build_assembly(const Config& c) {
       if (orientations.size() != seeds.size())
         throw InputError(fmt::format("{}: {} orientations for {} grains (key 'grains.orientation_file')", file,
                                      orientations.size(), seeds.size()));
+    } else {
+      const auto& eu = c.get_real_list("grains.euler_deg");
+      const Quat fixed = quat_from_bunge(eu[0] * M_PI / 180, eu[1] * M_PI / 180, eu[2] * M_PI / 180);
+      for (std::size_t g = 0; g < seeds.size(); ++g)
+        orientations.push_back(how == "fixed" ? fixed : random_orientation(seed, g));
     }
-    const auto& eu = c.get_real_list("grains.euler_deg");
-    for (std::size_t g = orientations.size(); g < seeds.size(); ++g)
-      orientations.push_back(how == "fixed" ? quat_from_bunge(eu[0] * M_PI / 180, eu[1] * M_PI / 180, eu[2] * M_PI / 180)
-                                            : random_orientation(seed, g));
   }
   if (seeds.size() > 1) {
     const std::vector<int> grain = assign_grains(e.x, seeds, weights);

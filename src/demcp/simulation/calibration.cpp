@@ -35,7 +35,8 @@ Config probe_config(const Config& config) {
     const double r0 = c.get_real("packing.radius_min"), r1 = c.get_real("packing.radius_max");
     const double mean_r3 = r1 > r0 ? (std::pow(r1, 4) - std::pow(r0, 4)) / (4.0 * (r1 - r0)) : r0 * r0 * r0;
     const double solid = 1.0 - c.get_real("packing.porosity");
-    const double edge = std::cbrt(static_cast<double>(c.get_int("elastic.cell_elements")) * 4.0 / 3.0 * M_PI * mean_r3 / solid);
+    const auto elements = static_cast<double>(c.get_int("elastic.cell_elements"));
+    const double edge = std::cbrt(elements * 4.0 / 3.0 * M_PI * mean_r3 / solid);
     c.set("specimen.size", fmt::format("[{0:.17g}, {0:.17g}, {0:.17g}]", edge), origin);
   }
   return c;

@@ -30,8 +30,8 @@ struct ElasticReport {
   double asymmetry;  // ||C - C^T|| / ||C|| before symmetrisation
   int relax_iterations;   // most conjugate-gradient iterations over the 6 strain components
   double relax_residual;  // largest final unbalanced-force ratio
-  bool relaxed;  // every relaxation ended on its tolerance or a plateau, none on elastic.max_iterations or
-                 // an unstable mode: C is the relaxed stiffness
+  bool relaxed;  // every relaxation ended on its tolerance or at a mechanism, none on elastic.max_iterations
+                 // or an unstable mode: C is the relaxed stiffness
   bool negative_curvature;  // a relaxation met an unstable mode: the cell is not stable
   double born_min_eigenvalue;  // smallest eigenvalue of C_sample's Mandel form (Pa): > 0 is Born-stable
   std::optional<StabilityReport> stability;  // the Hessian check of the cell, when asked for
