@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "demcp/backend/cpu.hpp"
 
+#include <algorithm>
+
 #include "demcp/bonds/network.hpp"
 #include "demcp/bonds/parallel_bond.hpp"
 #include "demcp/dynamics/integrator.hpp"
@@ -8,13 +10,12 @@
 namespace demcp::cpu {
 
 namespace {
+// How far ahead the loops that gather scattered data prefetch it: in blocks of bonds or in elements
+// (8: about the memory latency over the time one costs; 4 and 16 measured slower).
+constexpr std::ptrdiff_t prefetch_distance = 8;
 ParallelBondParams bond_params(const System& s, std::uint32_t b) {
   return {s.bonds.kn[b], s.bonds.ks[b], bond_radius(s, b), s.model.bond.moment_factor,
           s.model.bond.moment_contribution};
-}
-// Component-wise choice (not a ternary on vectors, which the compiler keeps as a branch).
-Vec3 select(bool keep_first, const Vec3& a, const Vec3& b) {
-  return {keep_first ? a.x() : b.x(), keep_first ? a.y() : b.y(), keep_first ? a.z() : b.z()};
 }
 ParallelBondState bond_state(const System& s, std::uint32_t b) {
   const Bonds& B = s.bonds;
@@ -45,35 +46,87 @@ void evaluate_bonds(System& s) {
   Vec3 *const force_j = B.force_j.data(), *const torque_i = B.torque_i.data();
   std::uint8_t* const failing = B.failing.data();
   const auto n = static_cast<std::ptrdiff_t>(B.size());
-  // One body for all bonds, intact or not: a failed bond's history is kept and its outputs are zero.
-  // (GCC still does not vectorise this loop: the Eigen temporaries and these selects keep it scalar;
-  // docs/performance.md, proposal 3.)
-#pragma omp parallel for schedule(static) if (n > 4096)
-  for (std::ptrdiff_t b = 0; b < n; ++b) {
-    const bool intact = state[b] == BondState::intact;
-    const std::uint32_t i = bi_[b], j = bj_[b];
-    ParallelBondInput in;
+  constexpr std::ptrdiff_t width = Lanes::size();
+
+  // One bond per SIMD lane: the lanes of a block evaluate bond_of(0 .. width-1) and store bonds
+  // [store_from, store_to). One body for all bonds, intact or not: a failed bond keeps its history and
+  // its outputs are zero.
+  const auto evaluate_block = [&](auto bond_of, std::ptrdiff_t store_from, std::ptrdiff_t store_to) {
+    // A field of the lanes' bonds or elements as one Lanes (the compiler builds it with inserts; with
+    // consecutive bonds, from constant offsets).
+    const auto lanes = [&](auto&& value) { return Lanes([&](auto k) { return value(k()); }); };
+    const auto vec_lanes = [&](auto&& vec) {
+      return Vec3Lanes{lanes([&](std::size_t k) { return vec(k).x(); }), lanes([&](std::size_t k) { return vec(k).y(); }),
+                       lanes([&](std::size_t k) { return vec(k).z(); })};
+    };
+    std::uint32_t i[width], j[width];
+    for (std::ptrdiff_t k = 0; k < width; ++k) {
+      i[k] = bi_[bond_of(k)];
+      j[k] = bj_[bond_of(k)];
+    }
+    ParallelBondInputT<Lanes> in;
     // x_j - x_i plus the periodic image shift (zero in an open cell: no branch in the loop).
-    in.branch = x[j] - x[i] + H * Vec3(image[b][0], image[b][1], image[b][2]);
-    in.branch_prev = branch_prev[b];
-    in.dtheta_i = omega[i] * dt;
-    in.dtheta_j = omega[j] * dt;
-    in.radius_i = radius[i];
-    in.radius_j = radius[j];
-    const ParallelBondParams p{kn[b], ks[b], bond_radius(radius_multiplier, radius[i], radius[j]), moment_factor, beta};
+    Lanes cells[3];
+    for (int c = 0; c < 3; ++c) cells[c] = lanes([&](std::size_t k) { return static_cast<double>(image[bond_of(k)][c]); });
+    const auto shift = [&](int row) { return H(row, 0) * cells[0] + H(row, 1) * cells[1] + H(row, 2) * cells[2]; };
+    in.branch = vec_lanes([&](std::size_t k) { return x[j[k]]; }) - vec_lanes([&](std::size_t k) { return x[i[k]]; }) +
+                Vec3Lanes{shift(0), shift(1), shift(2)};
+    in.branch_prev = vec_lanes([&](std::size_t k) { return branch_prev[bond_of(k)]; });
+    in.dtheta_i = dt * vec_lanes([&](std::size_t k) { return omega[i[k]]; });
+    in.dtheta_j = dt * vec_lanes([&](std::size_t k) { return omega[j[k]]; });
+    in.radius_i = lanes([&](std::size_t k) { return radius[i[k]]; });
+    in.radius_j = lanes([&](std::size_t k) { return radius[j[k]]; });
+    const ParallelBondParamsT<Lanes> p{lanes([&](std::size_t k) { return kn[bond_of(k)]; }),
+                                       lanes([&](std::size_t k) { return ks[bond_of(k)]; }),
+                                       radius_multiplier * stdx::min(in.radius_i, in.radius_j), moment_factor, beta};
     // The normal force is not history (total form): the kernel neither reads nor stores it.
-    const ParallelBondState st{rest_length[b], 0.0, fs[b], mt[b], mb[b], slip[b]};
-    const ParallelBondOutput out = evaluate_parallel_bond(p, st, in);
-    const FailureMode mode = failure_mode(rules, out.sigma, out.tau, out.normal_stress, tensile[b], cohesion[b]);
-    fs[b] = select(intact, out.next.fs, st.fs);
-    mt[b] = intact ? out.next.mt : st.mt;
-    mb[b] = select(intact, out.next.mb, st.mb);
-    slip[b] = select(intact, out.next.slip, st.slip);
-    branch_prev[b] = select(intact, in.branch, in.branch_prev);
-    force_j[b] = select(intact, out.force_j, Vec3::Zero());
-    torque_i[b] = select(intact, out.torque_i, Vec3::Zero());
-    failing[b] = intact ? static_cast<std::uint8_t>(mode) : std::uint8_t{0};
+    const ParallelBondStateT<Lanes> st{lanes([&](std::size_t k) { return rest_length[bond_of(k)]; }), Lanes(0.0),
+                                       vec_lanes([&](std::size_t k) { return fs[bond_of(k)]; }),
+                                       lanes([&](std::size_t k) { return mt[bond_of(k)]; }),
+                                       vec_lanes([&](std::size_t k) { return mb[bond_of(k)]; }),
+                                       vec_lanes([&](std::size_t k) { return slip[bond_of(k)]; })};
+    const ParallelBondOutputT<Lanes> out = evaluate_parallel_bond(p, st, in);
+    const auto at = [](const Vec3Lanes& v, std::ptrdiff_t k) { return Vec3(v.x[k], v.y[k], v.z[k]); };
+    for (std::ptrdiff_t b = store_from; b < store_to; ++b) {
+      const std::ptrdiff_t k = b - bond_of(0);
+      if (state[b] == BondState::intact) {
+        fs[b] = at(out.next.fs, k);
+        mt[b] = out.next.mt[k];
+        mb[b] = at(out.next.mb, k);
+        slip[b] = at(out.next.slip, k);
+        branch_prev[b] = at(in.branch, k);
+        force_j[b] = at(out.force_j, k);
+        torque_i[b] = at(out.torque_i, k);
+        failing[b] = static_cast<std::uint8_t>(
+            failure_mode(rules, out.sigma[k], out.tau[k], out.normal_stress[k], tensile[b], cohesion[b]));
+      } else {
+        force_j[b] = Vec3::Zero();
+        torque_i[b] = Vec3::Zero();
+        failing[b] = 0;
+      }
+    }
+  };
+
+  // Full blocks of consecutive bonds, in parallel; a bond's block, and so its arithmetic, does not
+  // depend on the thread count. The i ends run in element order, which the hardware prefetcher
+  // follows; the j ends jump along the Morton curve, so their positions and spins are prefetched a
+  // few blocks ahead (measured: the bond stage 25 % faster at 1e5 elements, docs/performance.md).
+  const std::ptrdiff_t full_blocks = n / width;
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::ptrdiff_t block = 0; block < full_blocks; ++block) {
+    const std::ptrdiff_t first = block * width;
+    if (block + prefetch_distance < full_blocks)
+      for (std::ptrdiff_t k = 0; k < width; ++k) {
+        const std::uint32_t ahead = bj_[first + prefetch_distance * width + k];
+        __builtin_prefetch(x + ahead);
+        __builtin_prefetch(omega + ahead);
+      }
+    evaluate_block([first](std::ptrdiff_t k) { return first + k; }, first, first + width);
   }
+  // The rest, after the parallel loop: lanes past the last bond repeat it, so that their loads stay in
+  // bounds; only the rest is stored.
+  const std::ptrdiff_t rest = full_blocks * width;
+  if (rest < n) evaluate_block([rest, n](std::ptrdiff_t k) { return std::min(rest + k, n - 1); }, rest, n);
 }
 
 void gather_forces(System& s) {
@@ -84,18 +137,26 @@ void gather_forces(System& s) {
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
     const auto el = static_cast<std::size_t>(ei);
+    // An element's j-end bonds lie scattered among the bonds of lower elements: fetch those of an
+    // element a few ahead.
+    if (ei + prefetch_distance < n)
+      for (std::uint32_t k = adj.offset[el + prefetch_distance]; k < adj.offset[el + prefetch_distance + 1]; ++k) {
+        const std::uint32_t b = adj.entries[k] >> 1;
+        __builtin_prefetch(B.force_j.data() + b);
+        __builtin_prefetch(B.torque_i.data() + b);
+        __builtin_prefetch(B.branch_prev.data() + b);
+      }
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (std::uint32_t k = adj.offset[el]; k < adj.offset[el + 1]; ++k) {
       const std::uint32_t entry = adj.entries[k];
       const std::uint32_t b = entry >> 1;
-      if (entry & 1u) {
-        // branch_prev is the branch of this evaluation (a failed bond's force and torque are zero).
-        f += B.force_j[b];
-        t += torque_on_j(B.torque_i[b], B.branch_prev[b], B.force_j[b]);
-      } else {
-        f -= B.force_j[b];
-        t += B.torque_i[b];
-      }
+      // At the j end +force_j and torque_on_j (branch_prev is the branch of this evaluation; a failed
+      // bond's force and torque are zero), at the i end -force_j and torque_i. Blended, not branched:
+      // which end an entry is, is a coin toss for the branch predictor.
+      const double j_end = static_cast<double>(entry & 1u);
+      const Vec3 force = B.force_j[b], torque = B.torque_i[b];
+      f += (2.0 * j_end - 1.0) * force;
+      t += j_end * torque_on_j(torque, B.branch_prev[b], force) + (1.0 - j_end) * torque;
     }
     e.force[el] = f;
     e.torque[el] = t;

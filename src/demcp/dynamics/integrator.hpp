@@ -12,7 +12,8 @@ namespace demcp {
 inline Vec3 damped_force(const Vec3& f, const Vec3& v, double alpha) {
   Vec3 out;
   for (int k = 0; k < 3; ++k) {
-    const double s = v[k] > 0 ? 1.0 : (v[k] < 0 ? -1.0 : 0.0);
+    // sign(v) without a branch: the sign of a velocity component is a coin toss for the predictor.
+    const double s = static_cast<double>(v[k] > 0) - static_cast<double>(v[k] < 0);
     out[k] = f[k] - alpha * std::abs(f[k]) * s;
   }
   return out;

@@ -139,13 +139,13 @@ TEST(ParallelBond, TiltInPlaneIsTheRotationTakingTheOldAxisToTheNew) {
     Vec3 v = Vec3(g(rng), g(rng), g(rng));
     v -= u * u.dot(v);  // the stored vectors lie in the old contact plane
     const Vec3 exact = Eigen::Quaterniond::FromTwoVectors(u, w) * v;
-    EXPECT_LT((tilt_in_plane(v, tilt_between(u, w)) - exact).norm(), 1e-14 * v.norm());
+    EXPECT_LT((tilt_in_plane<double>(v, tilt_between<double>(u, w)) - exact).norm(), 1e-14 * v.norm());
   }
 }
 
 TEST(ParallelBond, SpinSeriesIsCosAndSinToRoundOffUpToATenthOfARadian) {
   for (double angle : {0.0, 1e-9, -3e-6, 1e-3, 0.05, -0.1}) {
-    const SpinCosSin cs = spin_cos_sin(angle);
+    const auto cs = spin_cos_sin(angle);
     EXPECT_NEAR(cs.c, std::cos(angle), 2e-16);
     EXPECT_NEAR(cs.s, std::sin(angle), 2e-16 * std::max(std::abs(angle), 1e-300));
   }
@@ -157,5 +157,5 @@ TEST(ParallelBond, SpinInPlaneIsTheRotationAboutTheAxis) {
   v -= n * n.dot(v);
   const double angle = 0.08;
   const Vec3 exact = Eigen::AngleAxisd(angle, n) * v;
-  EXPECT_LT((spin_in_plane(v, n, spin_cos_sin(angle)) - exact).norm(), 1e-15);
+  EXPECT_LT((spin_in_plane<double>(v, n, spin_cos_sin(angle)) - exact).norm(), 1e-15);
 }
