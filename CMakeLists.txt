@@ -13,7 +13,9 @@ option(DEMCP_OPENMP "Parallel time step with OpenMP" ON)
 option(DEMCP_TESTS "Build the test suite" ON)
 option(DEMCP_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 set(DEMCP_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined or thread")
-set(DEMCP_ARCH "x86-64-v3" CACHE STRING "Target instruction set (-march); x86-64-v3 = AVX2 and FMA")
+# The widest SIMD of the build machine by default (the bond loop runs one bond per lane: AVX-512 gives
+# 8 lanes, AVX2 4); x86-64-v3 (AVX2 and FMA) for a binary that runs on any recent x86-64.
+set(DEMCP_ARCH "native" CACHE STRING "Target instruction set (-march): native, x86-64-v3, x86-64-v4, ...")
 option(DEMCP_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -115,14 +115,13 @@ void BM_DampForces(benchmark::State& state) {
 }
 BENCHMARK(BM_DampForces)->Apply(sizes_threads);
 
-// Integrator stages of one step: two half kicks and one drift.
+// Integrator stages of one step: the half kick with the drift, and the second half kick.
 void BM_IntegratorStages(benchmark::State& state) {
   set_threads(static_cast<int>(state.range(1)));
   System s = problem(elements_arg(state)).system;
   s.dt = 0;  // the loops run in full, the state stays the same from iteration to iteration
   for (auto _ : state) {
-    cpu::half_kick(s);
-    cpu::drift(s);
+    cpu::half_kick_and_drift(s);
     cpu::half_kick(s);
     benchmark::ClobberMemory();
   }

@@ -223,13 +223,17 @@ void half_kick(System& s) {
   }
 }
 
-void drift(System& s) {
+void half_kick_and_drift(System& s) {
   Elements& e = s.elements;
-  const double dt = s.dt;
+  const double h = 0.5 * s.dt, dt = s.dt;
   const auto n = static_cast<std::ptrdiff_t>(e.size());
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
     const auto el = static_cast<std::size_t>(ei);
+    if (e.motion[el] == Motion::free) {
+      e.v[el] += h * e.inv_mass[el] * e.force[el];
+      e.omega[el] += h * e.inv_inertia[el] * e.torque[el];
+    }
     e.x[el] += dt * e.v[el];
   }
 }

@@ -42,8 +42,9 @@ void gather_contact_forces(System& s);
 void damp_forces(System& s, bool measure);
 // Stage: v += ½ dt F/m and ω += ½ dt M/I for free elements.
 void half_kick(System& s);
-// Stage: x += dt v for all elements (grips move at their prescribed velocity).
-void drift(System& s);
+// Stages 1 and 2 of the step in one pass over the elements: the half kick, then x += dt v for all
+// elements (grips move at their prescribed velocity).
+void half_kick_and_drift(System& s);
 // Collects flagged bonds into s.events in id order.
 void collect_bond_events(System& s);
 // Rewiring stage (MODEL.md §5): collects into s.new_pairs, sorted by (i, j), every pair within the

@@ -21,8 +21,7 @@ void evaluate_forces(System& s, bool measure) {
 }
 
 void step(System& s, bool measure) {
-  cpu::half_kick(s);             // 1. v(t) -> v(t + dt/2)
-  cpu::drift(s);                 // 2. x(t) -> x(t + dt); grips move at their prescribed velocity
+  cpu::half_kick_and_drift(s);   // 1. v(t) -> v(t + dt/2); 2. x(t) -> x(t + dt), grips at their prescribed velocity
   evaluate_forces(s, measure);   // 3-5. forces at t + dt
   cpu::half_kick(s);             // 6. v(t + dt/2) -> v(t + dt)
   cpu::collect_bond_events(s);   // 7. bonds over their strength, in id order
