@@ -40,7 +40,17 @@ void for_each_bond_of(const System& s, std::uint32_t element, Visit&& visit) {
 
 }  // namespace
 
-void harden_around(System& s, std::uint32_t b) {
+PackingScale packing_scale(const Elements& e) {
+  PackingScale scale{0.0, 0.0};
+  for (double r : e.radius) {
+    scale.mean_diameter += 2 * r;
+    scale.max_radius = std::max(scale.max_radius, r);
+  }
+  scale.mean_diameter /= static_cast<double>(std::max<std::size_t>(e.size(), 1));
+  return scale;
+}
+
+void harden_around(System& s, std::uint32_t b, const PackingScale& scale) {
   const HardeningModel& h = s.model.hardening;
   const Bonds& B = s.bonds;
   switch (h.scheme) {
@@ -80,12 +90,9 @@ void harden_around(System& s, std::uint32_t b) {
     }
     case HardeningScheme::exponential: {
       const Elements& e = s.elements;
-      double mean_diameter = 0;
-      for (double r : e.radius) mean_diameter += 2 * r;
-      mean_diameter /= static_cast<double>(e.size());
+      const double mean_diameter = scale.mean_diameter, r_max = scale.max_radius;
       const double reach = exponential_hardening_reach(h.h0, h.alpha, mean_diameter, h.cutoff);
       const Vec3 centre = bond_centre(s, b);
-      const double r_max = *std::max_element(e.radius.begin(), e.radius.end());
       const std::uint32_t stamp = next_stamp(s);
       // Walk the element graph outwards from b's elements, keeping elements that can carry a bond
       // centre within reach; harden each bond met once.
@@ -115,6 +122,10 @@ void apply_bond_events(System& s) {
   Bonds& B = s.bonds;
   const Elements& e = s.elements;
   const BondModel& bm = s.model.bond;
+  if (s.events.empty()) return;
+  // Once per batch, not per event: a pass over all elements per re-formed bond was a fifth of a run's time.
+  const PackingScale scale =
+      s.model.hardening.scheme == HardeningScheme::exponential ? packing_scale(e) : PackingScale{0.0, 0.0};
   for (std::uint32_t b : s.events) {
     const auto mode = static_cast<FailureMode>(B.failing[b]);
     B.failing[b] = 0;
@@ -126,7 +137,7 @@ void apply_bond_events(System& s) {
       reset_bond(s, b);
       if (B.times_reformed[b] < 0xffff) ++B.times_reformed[b];
       ++s.counters.reformed;
-      harden_around(s, b);
+      harden_around(s, b, scale);
     } else {
       B.state[b] = BondState::failed;
       B.fs[b] = Vec3::Zero();

@@ -98,7 +98,7 @@ TEST(Hardening, NeighbourSchemeHardensSharedElementBondsOnly) {
     build_adjacency(s);
     s.model.hardening.scheme = scheme;
     const double c = s.bonds.shear_strength[0];
-    harden_around(s, 0);
+    harden_around(s, 0, packing_scale(s.elements));
     EXPECT_DOUBLE_EQ(s.bonds.shear_strength[0], c * 1.016);
     EXPECT_DOUBLE_EQ(s.bonds.shear_strength[1], c * 1.002);
     EXPECT_DOUBLE_EQ(s.bonds.shear_strength[2], scheme == HardeningScheme::next_nearest ? c * 1.002 : c);
