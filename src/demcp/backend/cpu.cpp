@@ -11,7 +11,7 @@ namespace demcp::cpu {
 
 namespace {
 // How far ahead the loops that gather scattered data prefetch it: in blocks of bonds or in elements
-// (8: about the memory latency over the time one costs; 4 and 16 measured slower).
+// (8: about the memory latency over the time one costs; 4 measured slower, 16 no faster).
 constexpr std::ptrdiff_t prefetch_distance = 8;
 ParallelBondParams bond_params(const System& s, std::uint32_t b) {
   return {s.bonds.kn[b], s.bonds.ks[b], bond_radius(s, b), s.model.bond.moment_factor,
