@@ -78,7 +78,7 @@ void evaluate_bonds(System& s) {
     in.radius_j = lanes([&](std::size_t k) { return radius[j[k]]; });
     const ParallelBondParamsT<Lanes> p{lanes([&](std::size_t k) { return kn[bond_of(k)]; }),
                                        lanes([&](std::size_t k) { return ks[bond_of(k)]; }),
-                                       radius_multiplier * stdx::min(in.radius_i, in.radius_j), moment_factor, beta};
+                                       bond_radius<Lanes>(radius_multiplier, in.radius_i, in.radius_j), moment_factor, beta};
     // The normal force is not history (total form): the kernel neither reads nor stores it.
     const ParallelBondStateT<Lanes> st{lanes([&](std::size_t k) { return rest_length[bond_of(k)]; }), Lanes(0.0),
                                        vec_lanes([&](std::size_t k) { return fs[bond_of(k)]; }),

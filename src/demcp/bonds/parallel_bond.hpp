@@ -28,8 +28,9 @@ template <class T> [[gnu::always_inline]] inline BondSectionT<T> bond_section(co
 }
 
 // Bond radius R̄ = λ̄ min(Ri, Rj) (MODEL.md §3).
-inline double bond_radius(double multiplier, double radius_i, double radius_j) {
-  return multiplier * std::min(radius_i, radius_j);
+template <class T> [[gnu::always_inline]] inline T bond_radius(double multiplier, const T& radius_i, const T& radius_j) {
+  using std::min;
+  return multiplier * min(radius_i, radius_j);
 }
 
 // Total-form normal force, tension positive: k̄n A (l - l_rest).
