@@ -107,22 +107,26 @@ BENCHMARK(BM_GatherForces)->Apply(sizes_threads);
 void BM_DampForces(benchmark::State& state) {
   set_threads(static_cast<int>(state.range(1)));
   System s = problem(elements_arg(state)).system;
+  // α = 0: the loop does the same work, and the forces it damps in place stay the same from iteration
+  // to iteration instead of shrinking into denormals.
+  s.model.damping.local = 0;
   for (auto _ : state) {
-    cpu::damp_forces(s, false);
+    cpu::damp_forces(s);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * s.elements.size()));
 }
 BENCHMARK(BM_DampForces)->Apply(sizes_threads);
 
-// Integrator stages of one step: the half kick with the drift, and the second half kick.
+// Integrator stages of one step: the half kick with the drift, and the damping with the second half kick.
 void BM_IntegratorStages(benchmark::State& state) {
   set_threads(static_cast<int>(state.range(1)));
   System s = problem(elements_arg(state)).system;
-  s.dt = 0;  // the loops run in full, the state stays the same from iteration to iteration
+  s.dt = 0;  // with α = 0 (BM_DampForces), the loops run in full and the state stays the same
+  s.model.damping.local = 0;
   for (auto _ : state) {
     cpu::half_kick_and_drift(s);
-    cpu::half_kick(s);
+    cpu::damp_and_half_kick(s);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * s.elements.size()));

@@ -173,51 +173,62 @@ void gather_forces(System& s) {
   s.measures.grip_force_top = top;
 }
 
-void damp_forces(System& s, bool measure) {
-  Elements& e = s.elements;
-  const double alpha = s.model.damping.local;
-  const double viscous = s.model.damping.viscous;
-  const auto n = static_cast<std::ptrdiff_t>(e.size());
-  if (measure) {
-    // Serial sums in index order, so the reported figures are the same bits for any thread count.
-    double unbalanced = 0, bond_force = 0;
-    std::size_t free_count = 0, intact = 0;
-    for (std::size_t el = 0; el < e.size(); ++el)
-      if (e.motion[el] == Motion::free) {
-        unbalanced += e.force[el].norm();
-        ++free_count;
-      }
-    const Bonds& B = s.bonds;
-    for (std::size_t b = 0; b < B.size(); ++b)
-      if (B.state[b] == BondState::intact) {
-        bond_force += B.force_j[b].norm();
-        ++intact;
-      }
-    s.measures.mean_unbalanced_force = free_count ? unbalanced / static_cast<double>(free_count) : 0.0;
-    s.measures.mean_bond_force = intact ? bond_force / static_cast<double>(intact) : 0.0;
+void measure_balance(System& s) {
+  const Elements& e = s.elements;
+  // Serial sums in index order, so the reported figures are the same bits for any thread count.
+  double unbalanced = 0, bond_force = 0;
+  std::size_t free_count = 0, intact = 0;
+  for (std::size_t el = 0; el < e.size(); ++el)
+    if (e.motion[el] == Motion::free) {
+      unbalanced += e.force[el].norm();
+      ++free_count;
+    }
+  const Bonds& B = s.bonds;
+  for (std::size_t b = 0; b < B.size(); ++b)
+    if (B.state[b] == BondState::intact) {
+      bond_force += B.force_j[b].norm();
+      ++intact;
+    }
+  s.measures.mean_unbalanced_force = free_count ? unbalanced / static_cast<double>(free_count) : 0.0;
+  s.measures.mean_bond_force = intact ? bond_force / static_cast<double>(intact) : 0.0;
+}
+
+namespace {
+
+// Local and viscous damping of one free element's resultant force and moment, in place.
+inline void damp_element(Elements& e, std::size_t el, double alpha, double viscous) {
+  Vec3 f = e.force[el], t = e.torque[el];
+  if (viscous > 0) {
+    f -= viscous * e.v[el] / e.inv_mass[el];
+    t -= viscous * e.omega[el] / e.inv_inertia[el];
   }
+  e.force[el] = damped_force(f, e.v[el], alpha);
+  e.torque[el] = damped_force(t, e.omega[el], alpha);
+}
+
+}  // namespace
+
+void damp_forces(System& s) {
+  Elements& e = s.elements;
+  const double alpha = s.model.damping.local, viscous = s.model.damping.viscous;
+  const auto n = static_cast<std::ptrdiff_t>(e.size());
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
     const auto el = static_cast<std::size_t>(ei);
-    if (e.motion[el] != Motion::free) continue;
-    Vec3 f = e.force[el], t = e.torque[el];
-    if (viscous > 0) {
-      f -= viscous * e.v[el] / e.inv_mass[el];
-      t -= viscous * e.omega[el] / e.inv_inertia[el];
-    }
-    e.force[el] = damped_force(f, e.v[el], alpha);
-    e.torque[el] = damped_force(t, e.omega[el], alpha);
+    if (e.motion[el] == Motion::free) damp_element(e, el, alpha, viscous);
   }
 }
 
-void half_kick(System& s) {
+void damp_and_half_kick(System& s) {
   Elements& e = s.elements;
+  const double alpha = s.model.damping.local, viscous = s.model.damping.viscous;
   const double h = 0.5 * s.dt;
   const auto n = static_cast<std::ptrdiff_t>(e.size());
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
     const auto el = static_cast<std::size_t>(ei);
     if (e.motion[el] != Motion::free) continue;
+    damp_element(e, el, alpha, viscous);
     e.v[el] += h * e.inv_mass[el] * e.force[el];
     e.omega[el] += h * e.inv_inertia[el] * e.torque[el];
   }

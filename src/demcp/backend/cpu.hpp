@@ -37,11 +37,14 @@ void gather_forces(System& s);
 void evaluate_contacts(System& s);
 // Adds the contact forces to each element's resultant (called by gather_forces).
 void gather_contact_forces(System& s);
-// Stage: replace resultant forces and moments by their locally damped values (free elements only);
-// when measure is set, also fill s.measures' quasi-static figures.
-void damp_forces(System& s, bool measure);
-// Stage: v += ½ dt F/m and ω += ½ dt M/I for free elements.
-void half_kick(System& s);
+// The quasi-static figures of s.measures (mean unbalanced force of the free elements, mean bond
+// force), from the resultants before damping.
+void measure_balance(System& s);
+// Stage: replace resultant forces and moments by their locally damped values (free elements only).
+void damp_forces(System& s);
+// The step's damping and second half kick in one pass: damp_forces, then v += ½ dt F/m and
+// ω += ½ dt M/I for free elements, with the damped resultants (which stay stored, as damp_forces leaves them).
+void damp_and_half_kick(System& s);
 // Stages 1 and 2 of the step in one pass over the elements: the half kick, then x += dt v for all
 // elements (grips move at their prescribed velocity).
 void half_kick_and_drift(System& s);
