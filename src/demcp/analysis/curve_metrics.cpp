@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "demcp/analysis/curve_metrics.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -8,6 +10,8 @@ namespace demcp {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+// The elastic fit's window stays below this fraction of the offset yield.
+constexpr double yield_window_fraction = 0.5;
 
 void check_lengths(std::span<const double> strain, std::span<const double> stress) {
   if (strain.size() != stress.size())
@@ -28,11 +32,10 @@ UltimatePoint ultimate(std::span<const double> strain, std::span<const double> s
   return {stress[peak], strain[peak], peak};
 }
 
-double youngs_modulus(std::span<const double> strain, std::span<const double> stress,
-                      double fit_upto_fraction_of_peak) {
+double youngs_modulus_below(std::span<const double> strain, std::span<const double> stress, double limit) {
+  check_lengths(strain, stress);
   const UltimatePoint peak = ultimate(strain, stress);
   if (stress.empty()) return nan;
-  const double limit = fit_upto_fraction_of_peak * peak.stress;
   std::size_t n = 0;
   while (n < peak.index && stress[n] <= limit) ++n;
   if (n < 3) return nan;
@@ -50,6 +53,11 @@ double youngs_modulus(std::span<const double> strain, std::span<const double> st
     ses += (strain[i] - mean_e) * (stress[i] - mean_s);
   }
   return see > 0.0 ? ses / see : nan;
+}
+
+double youngs_modulus(std::span<const double> strain, std::span<const double> stress,
+                      double fit_upto_fraction_of_peak) {
+  return youngs_modulus_below(strain, stress, fit_upto_fraction_of_peak * ultimate(strain, stress).stress);
 }
 
 std::optional<double> offset_yield(std::span<const double> strain, std::span<const double> stress,
@@ -87,8 +95,34 @@ CurveMetrics compute_curve_metrics(std::span<const double> strain, std::span<con
                                    double offset) {
   const UltimatePoint peak = ultimate(strain, stress);
   CurveMetrics m{};
-  m.youngs_modulus = youngs_modulus(strain, stress, fit_upto_fraction_of_peak);
+  // A curve that hardens far past its yield (peak several times the yield stress) puts
+  // fraction × peak in the plastic range, and that fit gives a slope far below the elastic one. So the
+  // window also stays below half the offset yield of the last fit (well inside the linear part),
+  // refitted until the window stops changing. The iterations are capped for safety.
+  const double peak_limit = fit_upto_fraction_of_peak * peak.stress;
+  double limit = peak_limit;
+  m.youngs_modulus = youngs_modulus_below(strain, stress, limit);
   m.yield_stress = offset_yield(strain, stress, m.youngs_modulus, offset);
+  // No offset yield at all: either the curve never yields (it breaks first), or the window reached so
+  // far into a linear hardening range that the fitted slope is at or below the hardening slope. Only
+  // the second makes the slope jump when the window is halved (a metal's E/H is about 100; the
+  // curvature of an elastic start changes the slope by tens of per cent), so halve while it doubles.
+  for (int k = 0; k < 32 && !m.yield_stress; ++k) {
+    const double E = youngs_modulus_below(strain, stress, 0.5 * limit);
+    if (!(E > 2 * m.youngs_modulus)) break;  // also when too few samples are left (NaN)
+    limit *= 0.5;
+    m.youngs_modulus = E;
+    m.yield_stress = offset_yield(strain, stress, E, offset);
+  }
+  for (int k = 0; k < 32 && m.yield_stress; ++k) {
+    const double next = std::min(peak_limit, yield_window_fraction * *m.yield_stress);
+    if (next == limit) break;
+    const double E = youngs_modulus_below(strain, stress, next);
+    if (std::isnan(E)) break;  // too few samples below it: keep the last fit
+    limit = next;
+    m.youngs_modulus = E;
+    m.yield_stress = offset_yield(strain, stress, E, offset);
+  }
   if (m.yield_stress) m.yield_strain = *m.yield_stress / m.youngs_modulus + offset;
   m.ultimate_stress = peak.stress;
   m.strain_at_ultimate = peak.strain;

@@ -33,6 +33,8 @@ UltimatePoint ultimate(std::span<const double> strain, std::span<const double> s
 // NaN when fewer than 3 samples qualify.
 double youngs_modulus(std::span<const double> strain, std::span<const double> stress,
                       double fit_upto_fraction_of_peak = 0.3);
+// The same with the window given as a stress: samples before the peak with stress ≤ limit (Pa).
+double youngs_modulus_below(std::span<const double> strain, std::span<const double> stress, double limit);
 
 // Stress at the first crossing of the curve with the offset line σ = E(ε − offset), linearly
 // interpolated between the two samples around it; nullopt if there is none or E is not > 0.
@@ -45,6 +47,9 @@ std::optional<double> offset_yield(std::span<const double> strain, std::span<con
 std::optional<double> strain_at_fracture(std::span<const double> strain,
                                          std::span<const double> stress, double drop_fraction);
 
+// All metrics. Young's modulus is youngs_modulus's fit, its window also kept below half the 0.2 %
+// offset yield that the fit implies (refitted until stable; without an offset yield, halved while
+// that doubles the slope), so that a curve hardening far past its yield is fitted on its elastic part.
 CurveMetrics compute_curve_metrics(std::span<const double> strain, std::span<const double> stress,
                                    double drop_fraction, double fit_upto_fraction_of_peak = 0.3,
                                    double offset = 0.002);

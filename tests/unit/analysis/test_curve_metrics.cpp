@@ -71,6 +71,26 @@ TEST(CurveMetrics, BilinearCurveRecoversAllMetrics) {
   EXPECT_NEAR(*m.strain_at_fracture, eps_peak + 0.5 * (eps_zero - eps_peak), 1e-9 * eps_zero);
 }
 
+TEST(CurveMetrics, CurveHardeningFarPastItsYieldIsFittedOnItsElasticLine) {
+  // Elastic to 240 MPa at 0.12 %, then hardening at 2 GPa to 45 % (peak 1 138 MPa): 0.3 × peak lies
+  // in the plastic range, so the one-pass fit mixes plastic samples in; the metrics refit below half
+  // the offset yield, on the elastic line alone.
+  constexpr double kink = 0.0012, slope = 2e9, end = 0.45;
+  Curve c;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> step(0.5e-5, 1.5e-5);
+  for (double eps = 0.0; eps < end; eps += step(rng)) {
+    c.strain.push_back(eps);
+    c.stress.push_back(eps <= kink ? E * eps : E * kink + slope * (eps - kink));
+  }
+  EXPECT_LT(youngs_modulus(c.strain, c.stress, 0.3), 0.5 * E);
+  const CurveMetrics m = compute_curve_metrics(c.strain, c.stress, 0.5);
+  EXPECT_NEAR(m.youngs_modulus, E, 1e-9 * E);
+  const double eps_y = (E * kink - slope * kink + 0.002 * E) / (E - slope);
+  ASSERT_TRUE(m.yield_stress.has_value());
+  EXPECT_NEAR(*m.yield_stress, E * (eps_y - 0.002), 1e-9 * E * eps_y);
+}
+
 TEST(CurveMetrics, FractureLevelFollowsDropFraction) {
   const Curve c = sample(bilinear);
   for (double f : {0.9, 0.2, 0.05}) {
