@@ -15,9 +15,14 @@ Usage (the README has the Nimonic 75 example):
       --param bonds.modulus=100e9:400e9 --param bonds.shear_strength=0.1e9:1e9 \
       --param hardening.h0=0.005:0.1 --trials 24 --out results/calibration
 
+The search can only trust a curve that does not depend on the loading rate (MODEL.md §6): a trial
+that runs too fast lets inertia and damping carry load, and the fit then matches a rate effect, not a
+material. So the best parameters run once more at half the loading velocity (the quasi-static check;
+--no-rate-check skips it), and the relative stress difference at 1, 2, 5 and 10 % strain is reported.
+
 Writes OUT/calibration.json (best parameters, objective, error at 1, 2, 5 and 10 % strain, strain at
-fracture, every trial) and OUT/calibration.png (target, labelled with its first comment line, and the
-best curve). The target CSV has columns strain,stress_MPa[,band_low_MPa,band_high_MPa].
+fracture, the quasi-static check, every trial) and OUT/calibration.png (target, labelled with its
+first comment line, the best curve and the same at half the rate). The target CSV has columns strain,stress_MPa[,band_low_MPa,band_high_MPa].
 """
 import argparse
 import csv
@@ -30,6 +35,7 @@ import sys
 import tempfile
 
 import numpy as np
+import yaml
 from scipy.optimize import minimize
 
 REPORT_STRAINS = (0.01, 0.02, 0.05, 0.10)
@@ -50,6 +56,7 @@ def read_target(path):
 
 
 def read_curve(run_dir):
+    """Extensometer strain, stress (Pa), summary.json and the run's loading velocity (m/s)."""
     strain, stress = [], []
     with open(os.path.join(run_dir, "stress_strain.csv")) as f:
         for r in csv.DictReader(f):
@@ -57,7 +64,9 @@ def read_curve(run_dir):
             stress.append(float(r["stress_Pa"]))
     with open(os.path.join(run_dir, "summary.json")) as f:
         summary = json.load(f)
-    return np.array(strain), np.array(stress), summary
+    with open(os.path.join(run_dir, "config.yaml")) as f:
+        velocity = float(yaml.safe_load(f)["loading"]["velocity"])
+    return np.array(strain), np.array(stress), summary, velocity
 
 
 def stress_at(strain, stress, eps):
@@ -93,6 +102,8 @@ def main():
                     help="fit up to this strain (default: the target's last point)")
     ap.add_argument("--demcp", default=os.path.join(os.path.dirname(__file__), "..", "build", "apps", "demcp"))
     ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--no-rate-check", action="store_true",
+                    help="do not run the best parameters again at half the loading velocity")
     ap.add_argument("--out", default="results/calibration")
     a = ap.parse_args()
 
@@ -112,7 +123,7 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     trials = []
 
-    def run(values):
+    def run(values, extra=()):
         d = tempfile.mkdtemp(prefix="trial_", dir=a.out)
         cmd = [a.demcp, "run", a.base, "--quiet", "--out", os.path.join(d, "run"),
                "--set", f"loading.max_strain={1.3 * max_strain:.6g}", "--set", "output.vtk=false", "--set", "output.plot=false"]
@@ -122,6 +133,8 @@ def main():
             cmd += ["--set", s]
         for k, v in zip(names, values):
             cmd += ["--set", f"{k}={v:.6g}"]
+        for s in extra:
+            cmd += ["--set", s]
         r = subprocess.run(cmd, capture_output=True, text=True)
         if r.returncode != 0:
             sys.exit(f"calibrate_curve: demcp failed (exit {r.returncode}):\n{' '.join(cmd)}\n{r.stderr}")
@@ -132,7 +145,7 @@ def main():
     def objective(z):
         z = np.clip(z, lo, hi)
         values = np.exp(z)
-        strain, stress, summary = run(values)
+        strain, stress, summary, _ = run(values)
         errs = relative_errors(strain, stress, target, points)
         f = math.sqrt(np.mean([1.0 if e is None or e <= -1 else math.log1p(e) ** 2 for e in errs]))
         trials.append({"parameters": dict(zip(names, values.tolist())), "objective": f,
@@ -146,13 +159,24 @@ def main():
     minimize(objective, z0, method="Nelder-Mead",
              options={"maxfev": a.trials, "initial_simplex": np.array(simplex), "xatol": 1e-3, "fatol": 1e-4})
     best = min(trials, key=lambda t: t["objective"])
-    strain, stress, summary = run(np.array([best["parameters"][k] for k in names]))
+    best_values = np.array([best["parameters"][k] for k in names])
+    strain, stress, summary, velocity = run(best_values)
     errs = relative_errors(strain, stress, target, REPORT_STRAINS)
+    rate_check, half = None, None
+    if not a.no_rate_check:
+        half = run(best_values, [f"loading.velocity={0.5 * velocity:.6g}"])
+        differences = []
+        for eps in REPORT_STRAINS:
+            full_s, half_s = stress_at(strain, stress, eps), stress_at(half[0], half[1], eps)
+            differences.append(None if full_s is None or half_s is None else (half_s - full_s) / full_s)
+        rate_check = {"velocity": velocity, "half_velocity": 0.5 * velocity,
+                      "rel_difference_at_strain": {f"{e:g}": d for e, d in zip(REPORT_STRAINS, differences)}}
     result = {
         "base": a.base, "target": a.target, "target_label": label, "fixed": a.set,
         "best": best["parameters"], "objective": best["objective"],
         "rel_error_at_strain": {f"{e:g}": err for e, err in zip(REPORT_STRAINS, errs)},
         "strain_at_fracture": summary.get("strain_at_fracture"),
+        "rate_check": rate_check,
         "set_options": " ".join(f"--set {k}={v:.6g}" for k, v in best["parameters"].items()),
         "trials": trials,
     }
@@ -168,7 +192,9 @@ def main():
     if not np.all(np.isnan(target[:, 2])):
         ax.fill_between(100 * target[:, 0], target[:, 2] / 1e6, target[:, 3] / 1e6, color="0.85", label="target band")
     ax.plot(100 * target[:, 0], target[:, 1] / 1e6, "k--", label=label[:60])
-    ax.plot(100 * strain, stress / 1e6, "C0", label="demcp, best fit")
+    ax.plot(100 * strain, stress / 1e6, "C0", label=f"demcp, best fit ({velocity:g} m/s)")
+    if half is not None:
+        ax.plot(100 * half[0], half[1] / 1e6, "C1:", label=f"the same at half the rate ({0.5 * velocity:g} m/s)")
     ax.set_xlabel("engineering strain (%)")
     ax.set_ylabel("engineering stress (MPa)")
     ax.legend(fontsize=7)
@@ -178,6 +204,11 @@ def main():
     print(f"best: {result['set_options']}  objective {best['objective']:.4f}")
     print("relative error at 1/2/5/10 % strain: " +
           ", ".join("n/a (fractured)" if e is None else f"{100 * e:+.1f} %" for e in errs))
+    if rate_check is not None:
+        print("at half the loading velocity the stress differs by: " +
+              ", ".join("n/a" if d is None else f"{100 * d:+.1f} %"
+                        for d in rate_check["rel_difference_at_strain"].values()) +
+              " (large differences: the fit is not quasi-static, lower loading.velocity)")
 
 
 if __name__ == "__main__":

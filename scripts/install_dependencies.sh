@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
-  libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy python3-scipy
+  libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy python3-scipy python3-yaml
   # clang, its sanitizer runtimes and LLVM's OpenMP with the Archer tool: the ThreadSanitizer build
   # (scripts/test_sanitizers.sh) and the libFuzzer targets (scripts/run_fuzzers.sh).
   clang libclang-rt-dev libomp-dev

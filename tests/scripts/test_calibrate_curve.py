@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """scripts/calibrate_curve.py on a tiny cylinder: the reported best is the least objective of its
-trials, the reported errors are those of the stress the best run reaches, and bad input is refused."""
+trials, the reported errors are those of the stress the best run reaches, the quasi-static check runs
+at half the velocity, and bad input is refused."""
 import json
 import os
 import subprocess
@@ -29,6 +30,11 @@ assert 0.1e9 <= best["bonds.shear_strength"] <= 0.6e9, best
 assert set(res["rel_error_at_strain"]) == {"0.01", "0.02", "0.05", "0.1"}, res["rel_error_at_strain"]
 # Fitted only to 1 %: the runs stop there, so the larger strains are not reached.
 assert res["rel_error_at_strain"]["0.05"] is None and res["rel_error_at_strain"]["0.1"] is None
+# The quasi-static check ran the best parameters at half the base's 20 m/s.
+check = res["rate_check"]
+assert check["velocity"] == 20 and check["half_velocity"] == 10, check
+assert isinstance(check["rel_difference_at_strain"]["0.01"], float), check
+assert check["rel_difference_at_strain"]["0.05"] is None, check
 assert os.path.exists(os.path.join(out, "calibration.png"))
 bad = subprocess.run(common + ["--param", "bonds.shear_strength=5:1", "--out", out], capture_output=True, text=True)
 assert bad.returncode != 0 and "KEY=LO:HI" in bad.stderr, bad.stderr
