@@ -9,7 +9,7 @@ ESTIMATE, not measured data: a reference file whose comments say "estimate" gets
 its label unless --reference-label already has it.
 
     /usr/bin/python3 scripts/plot_stress_strain.py RUN_DIR [RUN_DIR ...] [--label NAME ...]
-        [--reference FILE.csv] [--reference-label TEXT] [-o out.png]
+        [--reference FILE.csv] [--reference-label TEXT] [--xmax STRAIN] [--no-grip] [-o out.png]
 
 Exit code 2 (with a message) if a CSV is missing or lacks a needed column.
 """
@@ -68,6 +68,8 @@ def parse_args(argv):
     p.add_argument("--label", action="append", default=[], help="legend label of each DIR, in order")
     p.add_argument("--reference", metavar="FILE.csv", help="reference curve: strain,stress_MPa[,band_low_MPa,band_high_MPa]")
     p.add_argument("--reference-label", default="reference", help="legend label of the reference curve")
+    p.add_argument("--xmax", type=float, help="right end of the strain axis (default: all of every curve)")
+    p.add_argument("--no-grip", action="store_true", help="leave out the grip-strain curves")
     p.add_argument("-o", "--output", help="PNG to write (default: DIR/stress_strain.png of the first DIR)")
     args = p.parse_args(argv)
     if len(args.label) > len(args.dirs):
@@ -98,11 +100,12 @@ def plot(args):
         label = args.label[i] if i < len(args.label) else os.path.basename(os.path.normpath(d))
         stress_mpa = [s * 1e-6 for s in run["stress_Pa"]]
         (line,) = ax.plot(run["strain"], stress_mpa, linewidth=1.5, label=label)
-        ax.plot(run["grip_strain"], stress_mpa, linestyle="--", linewidth=1.0, color=line.get_color(),
-                label=f"{label} (grip strain)")
+        if not args.no_grip:
+            ax.plot(run["grip_strain"], stress_mpa, linestyle="--", linewidth=1.0, color=line.get_color(),
+                    label=f"{label} (grip strain)")
     ax.set_xlabel("engineering strain (-)")
     ax.set_ylabel("engineering stress (MPa)")
-    ax.set_xlim(left=0.0)
+    ax.set_xlim(left=0.0, right=args.xmax)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()

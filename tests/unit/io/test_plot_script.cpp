@@ -105,6 +105,18 @@ TEST(PlotScript, DefaultOutputIsInTheRunFolder) {
   EXPECT_TRUE(is_png(dir / "run" / "stress_strain.png"));
 }
 
+TEST(PlotScript, ZoomAndNoGripOptionsAreAccepted) {
+  skip_without_matplotlib();
+  ScratchDir dir;
+  write_run(dir / "run", 200e9);
+  std::string args = quoted(dir / "run");
+  args += " --xmax 0.001 --no-grip -o ";
+  args += quoted(dir / "zoom.png");
+  ASSERT_EQ(plot(args, dir / "log.txt"), 0) << read_file(dir / "log.txt");
+  EXPECT_TRUE(is_png(dir / "zoom.png"));
+  EXPECT_EQ(plot(quoted(dir / "run") + " --xmax nothing", dir / "log.txt"), 2);
+}
+
 TEST(PlotScript, MissingCsvOrColumnExitsWithTwoAndAMessage) {
   skip_without_matplotlib();
   ScratchDir dir;
