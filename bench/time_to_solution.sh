@@ -27,10 +27,10 @@ sys.path.insert(0, "scripts")
 from calibrate_curve import read_curve, stress_at, REPORT_STRAINS
 out = sys.argv[1]
 curves = {name: read_curve(os.path.join(out, name)) for name in ("rate_1", "rate_half")}
-for name, (strain, stress, summary) in curves.items():
+for name, (strain, stress, summary, _) in curves.items():
     print(f"{name}: {summary['n_elements']} elements, {summary['steps']} steps, wall {summary['wall_s']:.0f} s (loop {summary['loop_wall_s']:.0f} s), "
           f"{summary['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s, final strain {summary['final_strain']:.4f}, fractured {summary['fractured']}")
-(s1, f1, _), (s2, f2, _) = curves["rate_1"], curves["rate_half"]
+(s1, f1, _, _), (s2, f2, _, _) = curves["rate_1"], curves["rate_half"]
 for eps in REPORT_STRAINS:
     a, b = stress_at(s1, f1, eps), stress_at(s2, f2, eps)
     if a is None or b is None:
