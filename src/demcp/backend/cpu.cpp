@@ -163,14 +163,6 @@ void gather_forces(System& s) {
   }
   gather_manybody_forces(s);
   if (s.model.contact.enabled) gather_contact_forces(s);
-  // Grip reactions: a serial sum in element order (deterministic).
-  Vec3 bottom = Vec3::Zero(), top = Vec3::Zero();
-  for (std::size_t el = 0; el < e.size(); ++el) {
-    if (e.motion[el] == Motion::grip_bottom) bottom += e.force[el];
-    else if (e.motion[el] == Motion::grip_top) top += e.force[el];
-  }
-  s.measures.grip_force_bottom = bottom;
-  s.measures.grip_force_top = top;
 }
 
 void measure_balance(System& s) {
@@ -178,11 +170,19 @@ void measure_balance(System& s) {
   // Serial sums in index order, so the reported figures are the same bits for any thread count.
   double unbalanced = 0, bond_force = 0;
   std::size_t free_count = 0, intact = 0;
-  for (std::size_t el = 0; el < e.size(); ++el)
+  Vec3 bottom = Vec3::Zero(), top = Vec3::Zero();
+  for (std::size_t el = 0; el < e.size(); ++el) {
     if (e.motion[el] == Motion::free) {
       unbalanced += e.force[el].norm();
       ++free_count;
+    } else if (e.motion[el] == Motion::grip_bottom) {
+      bottom += e.force[el];
+    } else if (e.motion[el] == Motion::grip_top) {
+      top += e.force[el];
     }
+  }
+  s.measures.grip_force_bottom = bottom;
+  s.measures.grip_force_top = top;
   const Bonds& B = s.bonds;
   for (std::size_t b = 0; b < B.size(); ++b)
     if (B.state[b] == BondState::intact) {

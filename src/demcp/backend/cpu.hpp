@@ -31,14 +31,14 @@ double manybody_energy(const System& s);
 // over every element's term) to k_tr, sized to the elements; refresh_manybody must be current.
 // Nothing when manybody.type is none. For the time-step estimates, not the step.
 void add_manybody_stiffness(const System& s, std::vector<double>& k_tr);
-// Stage: per element, add the outputs of its bonds in bond-id order; measure grip reactions.
+// Stage: per element, add the outputs of its bonds in bond-id order.
 void gather_forces(System& s);
 // Stage (contact on): refresh the contact list if stale and evaluate each contact's force.
 void evaluate_contacts(System& s);
 // Adds the contact forces to each element's resultant (called by gather_forces).
 void gather_contact_forces(System& s);
-// The quasi-static figures of s.measures (mean unbalanced force of the free elements, mean bond
-// force), from the resultants before damping.
+// s.measures from the resultants before damping: the grip reactions and the quasi-static figures
+// (mean unbalanced force of the free elements, mean bond force). Only recorded steps need them.
 void measure_balance(System& s);
 // Stage: replace resultant forces and moments by their locally damped values (free elements only).
 void damp_forces(System& s);

@@ -19,7 +19,7 @@ void accumulate_forces(System& s) {
   cpu::evaluate_bonds(s);      // bond springs and failure criteria, per bond
   cpu::evaluate_manybody(s);   // local-strain term: per element, its forces on its neighbours
   if (s.model.contact.enabled) cpu::evaluate_contacts(s);  // compression-only contact of unbonded pairs
-  cpu::gather_forces(s);       // resultant force and moment per element (bonds, term, contacts), grip reactions
+  cpu::gather_forces(s);       // resultant force and moment per element (bonds, term, contacts)
 }
 
 }  // namespace
@@ -33,7 +33,7 @@ void evaluate_forces(System& s, bool measure) {
 void step(System& s, bool measure) {
   cpu::half_kick_and_drift(s);   // 1. v(t) -> v(t + dt/2); 2. x(t) -> x(t + dt), grips at their prescribed velocity
   accumulate_forces(s);          // 3-4. forces at t + dt
-  if (measure) cpu::measure_balance(s);  // unbalanced-force ratio, from the undamped resultants
+  if (measure) cpu::measure_balance(s);  // grip reactions, unbalanced-force ratio (undamped resultants)
   cpu::damp_and_half_kick(s);    // 5. local damping (with v(t + dt/2)); 6. v(t + dt/2) -> v(t + dt)
   cpu::collect_bond_events(s);   // 7. bonds over their strength, in id order
   apply_bond_events(s);          // 8. break, reform or fail for good; harden

@@ -14,9 +14,10 @@
 namespace demcp {
 
 
-// Measurements taken during the force evaluation, for the grips and the quasi-static check.
+// Measurements of the last measured force evaluation (evaluate_forces or step with measure set), for
+// the grips and the quasi-static check; an evaluation without measure leaves them as they were.
 struct StepMeasures {
-  Vec3 grip_force_bottom = Vec3::Zero();  // sum of bond forces on bottom-grip elements (N)
+  Vec3 grip_force_bottom = Vec3::Zero();  // resultant force on the bottom-grip elements (N)
   Vec3 grip_force_top = Vec3::Zero();
   double mean_unbalanced_force = 0;  // over free elements (N)
   double mean_bond_force = 0;        // over intact bonds (N)
