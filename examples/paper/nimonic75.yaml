@@ -1,18 +1,21 @@
 # Nimonic 75 at 600 °C, calibrated: the paper's small cylinder (hardening_exponential_cylinder.yaml:
-# shear-only failure, exponential hardening) with rewiring on, and the bond modulus, shear strength,
-# hardening increment h0 and reform limit fitted by scripts/calibrate_curve.py to
-# ../../data/nimonic75_600C_estimate.csv, which is an ESTIMATE of the 600 °C curve, not measured data.
-# The fit, its error at 1/2/5/10 % strain and how far this specimen stretches are in the README
-# ("Calibrating to a curve"). Weak bonds that break and re-form all the time carry the flow here, so
-# the run is far from quasi-static (unbalanced-force ratio about 1): the curve depends on the rate.
+# shear-only failure, exponential hardening with α = 5) with rewiring on, pulled slowly enough that
+# halving the rate changes the curve by less than 1 %, and fitted by hand, one parameter per feature
+# of ../../data/nimonic75_600C_estimate.csv, which is an ESTIMATE of the 600 °C curve, not measured
+# data (README, "Calibrating to a curve", has the numbers):
+#   bonds.modulus        the elastic slope, E ≈ 184 GPa (the assembly gives E ≈ 0.48 × the bond modulus)
+#   bonds.shear_strength the 0.2 % offset yield, 240 MPa (the first bonds to slip)
+#   hardening.h0         the rise of the flow stress from 265 MPa at 1 % to 420 MPa at 10 %
+#   bonds.reform_limit   the elongation, about 40 %: slip beyond δ_max is damage, and the specimen necks
 base: hardening_exponential_cylinder.yaml
 name: nimonic75
 bonds:
-  modulus: 1.68489e11
-  shear_strength: 1.38807e7
-  reform_limit: 1.81027
+  modulus: 400e9
+  shear_strength: 140e6
+  reform_limit: 0.95
   rewiring: true
 hardening:
-  h0: 0.021434
+  h0: 0.004
 loading:
-  max_strain: 0.45
+  velocity: 0.0625
+  max_strain: 0.5

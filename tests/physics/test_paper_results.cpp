@@ -4,6 +4,8 @@
 // the non-hardening cases on a dog-bone of gauge diameter 3.5 mm (6 000 elements), the hardening
 // schemes on the paper's small cylinder (examples/paper/hardening_exponential_cylinder.yaml, 2 600
 // elements). Thresholds are set from the spread measured over seeds 1-3 (numbers in the comments).
+// The calibrated Nimonic 75 model (examples/paper/nimonic75.yaml) runs slowly and far, and is checked
+// against the reference band itself: about 5 and 9 minutes on one core.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -17,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -171,4 +174,61 @@ TEST(Hardening, NeighbourSchemeHardensMoreThanSelfOnEveryPacking) {
               << " MPa\n";
     EXPECT_GT(neighbour, self) << "seed " << seed;
   }
+}
+
+namespace {
+
+// One point of the Nimonic 75 600 °C estimate with its band (data/nimonic75_600C_estimate.csv).
+struct BandPoint {
+  double strain, low, high;  // strain, band (Pa)
+};
+
+std::vector<BandPoint> nimonic75_band() {
+  std::ifstream csv(fs::path(std::getenv("DEMCP_SOURCE_DIR")) / "data" / "nimonic75_600C_estimate.csv");
+  std::vector<BandPoint> band;
+  std::string line;
+  bool header = true;
+  while (std::getline(csv, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (std::exchange(header, false)) continue;
+    std::vector<double> cells;
+    std::string cell;
+    for (std::stringstream r(line); std::getline(r, cell, ',');) cells.push_back(std::stod(cell));
+    if (cells.at(0) > 0) band.push_back({cells.at(0), cells.at(2) * 1e6, cells.at(3) * 1e6});
+  }
+  return band;
+}
+
+// Stress where the extensometer strain first reaches eps, linear between records; NaN if never.
+double stress_at(const Curve& c, double eps) {
+  for (std::size_t k = 1; k < c.strain.size(); ++k)
+    if (c.strain[k] >= eps) {
+      const double t = (eps - c.strain[k - 1]) / (c.strain[k] - c.strain[k - 1]);
+      return c.stress[k - 1] + t * (c.stress[k] - c.stress[k - 1]);
+    }
+  return NAN;
+}
+
+}  // namespace
+
+TEST(Nimonic75, CalibratedModelStaysInTheReferenceBandToTenPercent) {
+  // examples/paper/nimonic75.yaml as shipped (0.0625 m/s), stopped past 10 % strain. Measured
+  // (seed 1): 193, 238, 253, 279, 316, 391 MPa at 0.109, 0.33, 1, 2, 5, 10 %.
+  const std::vector<BandPoint> band = nimonic75_band();
+  ASSERT_EQ(band.size(), 7u);
+  const Curve c = run_example("nimonic75", {"loading.max_strain=0.102"});
+  for (const BandPoint& p : band) {
+    const double s = stress_at(c, p.strain);
+    EXPECT_GE(s, p.low) << "at strain " << p.strain;
+    EXPECT_LE(s, p.high) << "at strain " << p.strain;
+  }
+}
+
+TEST(Nimonic75, CalibratedModelStretchesPastThirtyPercentBeforeFracture) {
+  // At twice the shipped rate (0.125 m/s, half the run time; its stress lies 1.0-1.7 % above the
+  // shipped rate's to 10 %), stopped at 31 % strain: it must get there without fracture.
+  // Measured to fracture: STRAINS_HERE.
+  const Curve c = run_example("nimonic75", {"loading.velocity=0.125", "loading.max_strain=0.31"});
+  EXPECT_FALSE(c.summary.at("fractured").get<bool>());
+  EXPECT_GE(*std::max_element(c.strain.begin(), c.strain.end()), 0.30);
 }
