@@ -18,7 +18,8 @@ Usage (the README has the Nimonic 75 example):
 The search can only trust a curve that does not depend on the loading rate (MODEL.md §6): a trial
 that runs too fast lets inertia and damping carry load, and the fit then matches a rate effect, not a
 material. So the best parameters run once more at half the loading velocity (the quasi-static check;
---no-rate-check skips it), and the relative stress difference at 1, 2, 5 and 10 % strain is reported.
+--no-rate-check skips it), and the relative difference of the mean stress over 0.75-1.25 times 1, 2,
+5 and 10 % strain (as far as the curve goes) is reported.
 
 Writes OUT/calibration.json (best parameters, objective, error at 1, 2, 5 and 10 % strain, strain at
 fracture, the quasi-static check, every trial) and OUT/calibration.png (target, labelled with its
@@ -79,6 +80,18 @@ def stress_at(strain, stress, eps):
         return stress[0]
     t = (eps - strain[k - 1]) / (strain[k] - strain[k - 1])
     return stress[k - 1] + t * (stress[k] - stress[k - 1])
+
+
+def mean_stress_near(strain, stress, eps):
+    """Mean stress over the records with strain in [0.75 eps, 1.25 eps] before the largest strain (a
+    window averages out the scatter of single records that bond events cause); None if the curve
+    never reaches eps."""
+    last = int(np.argmax(strain))
+    strain, stress = strain[:last + 1], stress[:last + 1]
+    if strain[-1] < eps:
+        return None
+    inside = (strain >= 0.75 * eps) & (strain <= 1.25 * eps)
+    return float(stress[inside].mean())
 
 
 def relative_errors(strain, stress, target, points):
@@ -167,7 +180,7 @@ def main():
         half = run(best_values, [f"loading.velocity={0.5 * velocity:.6g}"])
         differences = []
         for eps in REPORT_STRAINS:
-            full_s, half_s = stress_at(strain, stress, eps), stress_at(half[0], half[1], eps)
+            full_s, half_s = mean_stress_near(strain, stress, eps), mean_stress_near(half[0], half[1], eps)
             differences.append(None if full_s is None or half_s is None else (half_s - full_s) / full_s)
         rate_check = {"velocity": velocity, "half_velocity": 0.5 * velocity,
                       "rel_difference_at_strain": {f"{e:g}": d for e, d in zip(REPORT_STRAINS, differences)}}
@@ -203,9 +216,9 @@ def main():
     os.replace(os.path.join(a.out, "calibration.png.tmp.png"), os.path.join(a.out, "calibration.png"))
     print(f"best: {result['set_options']}  objective {best['objective']:.4f}")
     print("relative error at 1/2/5/10 % strain: " +
-          ", ".join("n/a (fractured)" if e is None else f"{100 * e:+.1f} %" for e in errs))
+          ", ".join("n/a (not reached)" if e is None else f"{100 * e:+.1f} %" for e in errs))
     if rate_check is not None:
-        print("at half the loading velocity the stress differs by: " +
+        print("at half the loading velocity the mean stress around 1/2/5/10 % strain differs by: " +
               ", ".join("n/a" if d is None else f"{100 * d:+.1f} %"
                         for d in rate_check["rel_difference_at_strain"].values()) +
               " (large differences: the fit is not quasi-static, lower loading.velocity)")
