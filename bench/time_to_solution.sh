@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: MIT
 # Time to solution (docs/performance.md): examples/performance/dogbone_50k_exponential.yaml pulled to
 # 10 % strain on all cores and timed, then again at half the loading rate (the quasi-static check of
-# MODEL.md §6: the curve must not change). Prints each run's wall time and the stress difference of the
-# two curves at 1, 2, 5 and 10 % extensometer strain.
+# MODEL.md §6: the curve must not change). Prints each run's wall time and the difference of the two
+# curves' mean stress over 0.75-1.25 times 1, 2, 5 and 10 % extensometer strain (calibrate_curve.py's
+# rate check).
 # Usage: bench/time_to_solution.sh [OUT_DIR [--set KEY=VALUE ...]]   (DEMCP=path/to/demcp to choose the binary)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,7 +25,7 @@ echo "rate_half: $((SECONDS - start)) s from the command to its results, set-up 
 /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys
 sys.path.insert(0, "scripts")
-from calibrate_curve import read_curve, stress_at, REPORT_STRAINS
+from calibrate_curve import read_curve, mean_stress_near, REPORT_STRAINS
 out = sys.argv[1]
 curves = {name: read_curve(os.path.join(out, name)) for name in ("rate_1", "rate_half")}
 for name, (strain, stress, summary, _) in curves.items():
@@ -32,9 +33,9 @@ for name, (strain, stress, summary, _) in curves.items():
           f"{summary['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s, final strain {summary['final_strain']:.4f}, fractured {summary['fractured']}")
 (s1, f1, _, _), (s2, f2, _, _) = curves["rate_1"], curves["rate_half"]
 for eps in REPORT_STRAINS:
-    a, b = stress_at(s1, f1, eps), stress_at(s2, f2, eps)
+    a, b = mean_stress_near(s1, f1, eps), mean_stress_near(s2, f2, eps)
     if a is None or b is None:
         print(f"strain {eps:.0%}: not reached by both runs")
     else:
-        print(f"strain {eps:.0%}: {a / 1e6:.1f} MPa, at half the rate {b / 1e6:.1f} MPa ({(b - a) / a:+.2%})")
+        print(f"mean stress around {eps:.0%} strain: {a / 1e6:.1f} MPa, at half the rate {b / 1e6:.1f} MPa ({(b - a) / a:+.2%})")
 PY

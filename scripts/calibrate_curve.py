@@ -88,9 +88,9 @@ def mean_stress_near(strain, stress, eps):
     never reaches eps."""
     last = int(np.argmax(strain))
     strain, stress = strain[:last + 1], stress[:last + 1]
-    if strain[-1] < eps:
-        return None
     inside = (strain >= 0.75 * eps) & (strain <= 1.25 * eps)
+    if strain[-1] < eps or not inside.any():
+        return None
     return float(stress[inside].mean())
 
 

@@ -5,7 +5,8 @@
 namespace demcp {
 
 // Force evaluation as the step does it (stages 3-5: resultants, then damping, which uses the current
-// velocities), for set-up, resume and the probes; measure fills s.measures' quasi-static figures.
+// velocities), for set-up, resume and the probes; measure fills s.measures (grip reactions and the
+// quasi-static figures).
 void evaluate_forces(System& s, bool measure);
 
 // One time step of velocity Verlet; the order of work is in the body (docs/ARCHITECTURE.md).
