@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The demcp command line (INTERFACE.md): parses arguments, calls the library, maps errors to exit codes.
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <utility>
 
 #include "demcp/config/config.hpp"
 #include "demcp/io/atomic_file.hpp"
@@ -224,6 +229,16 @@ int main(int argc, char** argv) {
                 << " " << F(1, 2) << "; " << F(2, 0) << " " << F(2, 1) << " " << F(2, 2) << "]\n"
                 << "d2min mean " << r.d2min_mean << " m^2, max " << r.d2min_max << " m^2; shear_strain mean "
                 << r.shear_strain_mean << ", max " << r.shear_strain_max << "; " << out.string() << "\n";
+      for (const auto& [name, l] : {std::pair{"shear_strain", r.shear_localisation},
+                                    std::pair{"volumetric_strain", r.volumetric_localisation}}) {
+        const Vec3 w = l.extents.sigma * 1e3;
+        std::cout << fmt::format(
+            "largest {:g} % of {}: {} elements in {} clusters over the cage bonds (mean size {:.3g}; as many at random: "
+            "{:.3g}), the largest {} elements, principal extents {:.3g} {:.3g} {:.3g} mm (standard deviations; a "
+            "band is thin along the first), its normal {:.0f} deg from z\n",
+            100 * localisation_fraction, name, l.marked, l.clusters, l.mean_size(), l.control_mean_size(), l.largest,
+            w[0], w[1], w[2], std::acos(std::min(1.0, std::abs(l.extents.axes(2, 0)))) * 180 / M_PI);
+      }
       return 0;
     }
     if (*bench) {

@@ -3,7 +3,8 @@
 // specimens so each test runs in about a minute on 2 cores (label `long`: `ctest -LE long` skips them):
 // the non-hardening cases on a dog-bone of gauge diameter 3.5 mm (6 000 elements), the hardening
 // schemes on the paper's small cylinder (examples/paper/hardening_exponential_cylinder.yaml, 2 600
-// elements). Thresholds are set from the spread measured over seeds 1-3 (numbers in the comments).
+// elements). Thresholds are set from the spread measured over seeds 1-3, or 1-10 for the schemes'
+// agreement (numbers in the comments).
 // The calibrated Nimonic 75 model (examples/paper/nimonic75.yaml) runs slowly and far, and is checked
 // against the reference band itself: about 5 and 9 minutes on one core.
 #include <gtest/gtest.h>
@@ -24,6 +25,8 @@
 
 #include <unistd.h>
 
+#include "demcp/analysis/localisation.hpp"
+#include "demcp/io/vtu_reader.hpp"
 #include "demcp/simulation/tensile_run.hpp"
 
 using namespace demcp;
@@ -32,12 +35,14 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Curve {
+  fs::path out;  // the run's output folder
   nlohmann::json summary;
   std::vector<double> strain, stress;  // extensometer strain, stress (Pa)
   std::vector<double> grip;            // grip strain
 };
 
-// Runs examples/paper/<example>.yaml with the overrides (no frames, no plot) and reads its outputs.
+// Runs examples/paper/<example>.yaml with the overrides (by default no frames, no plot) and reads its
+// outputs.
 Curve run_example(const std::string& example, std::vector<std::string> overrides) {
   const fs::path source = std::getenv("DEMCP_SOURCE_DIR");
   std::string tag = example;
@@ -46,13 +51,14 @@ Curve run_example(const std::string& example, std::vector<std::string> overrides
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   const fs::path out = fs::temp_directory_path() / ("demcp_paper_" + std::to_string(getpid())) / tag;
   fs::remove_all(out);
-  overrides.insert(overrides.end(), {"output.vtk=false", "output.plot=false"});
+  overrides.insert(overrides.begin(), {"output.vtk=false", "output.plot=false"});
   const Config config = load_config((source / "examples" / "paper" / (example + ".yaml")).string(), overrides);
   RunOptions options;
   options.out_dir = out;
   options.quiet = true;
   run_tensile_test(config, options);
   Curve c;
+  c.out = out;
   c.summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   std::ifstream csv(out / "stress_strain.csv");
   std::string line, cell;
@@ -133,6 +139,64 @@ TEST(PaperCases, RewiringCreatesBondsInCaseThree) {
 
 namespace {
 
+// Where a field of a run's last frame localises (analysis/localisation.hpp): the elements with its
+// largest `fraction` of values and their clusters over the assembly's bonds (the first frame's lines),
+// at the elements' reference positions, against as many elements picked at random.
+Localisation localise_last_frame(const Curve& c, const std::string& field, double fraction) {
+  std::vector<fs::path> frames;
+  for (const auto& f : fs::directory_iterator(c.out / "vtk" / "frames")) frames.push_back(f.path());
+  std::sort(frames.begin(), frames.end());
+  const VtuData first = read_vtu(frames.front()), last = read_vtu(frames.back());
+  std::vector<std::uint32_t> i, j;
+  for (std::size_t b = 0; b < first.n_lines; ++b) {
+    i.push_back(static_cast<std::uint32_t>(first.lines[2 * b]));
+    j.push_back(static_cast<std::uint32_t>(first.lines[2 * b + 1]));
+  }
+  std::vector<Vec3> x_ref;
+  for (std::size_t e = 0; e < first.n_points; ++e) x_ref.emplace_back(first.xyz[3 * e], first.xyz[3 * e + 1], first.xyz[3 * e + 2]);
+  const Localisation l = localise(last.point_fields.at(field).values, fraction, i, j, x_ref);
+  std::cout << field << ", largest " << fraction * 100 << " %: " << l.marked << " elements in " << l.clusters
+            << " clusters, mean size " << l.mean_size() << " (random: " << l.control_mean_size() << "), largest holds "
+            << l.largest_share() << " (random: " << l.control_largest_share() << "), its extents "
+            << l.extents.sigma.transpose() * 1e3 << " mm, normal at "
+            << std::acos(std::abs(l.extents.axes(2, 0))) * 180 / M_PI << " deg to the axis\n";
+  return l;
+}
+
+// A band across the gauge: one cluster holds a quarter of the marked elements (chance gives a fortieth),
+// it is a sheet (thickness below half its width, where a compact group or scatter gives about 1) and
+// it spans the cross-section (its width at least half a full disc's R/2).
+bool is_band(const Localisation& l, double gauge_radius) {
+  return l.largest_share() >= 0.25 && l.extents.sigma[0] <= 0.5 * l.extents.sigma[1] &&
+         l.extents.sigma[1] >= 0.5 * gauge_radius / 2;
+}
+
+}  // namespace
+
+TEST(PaperCases, CaseOneDilatesInClusters) {
+  // The 5 % of elements that dilate most (volumetric_strain of the last frame) group into clusters.
+  // Measured, seeds 1/2/3: mean cluster size 25.2/23.5/43.9 elements against 1.14/1.19/1.15 for as many
+  // elements picked at random; the largest, half of them, is a crack across the gauge's end.
+  std::vector<std::string> frames = small_dogbone;
+  frames.insert(frames.end(), {"output.vtk=true", "output.vtk_every=0"});
+  const Localisation l = localise_last_frame(run_example("case1", frames), "volumetric_strain", 0.05);
+  EXPECT_GE(l.mean_size(), 10 * l.control_mean_size());
+}
+
+TEST(PaperCases, CaseThreeShearsInABandCaseOneDoesNot) {
+  // The 2 % of elements with the largest shear_strain in the last frame. Measured, seeds 1/2/3: Case 3's
+  // largest cluster holds 98/80/30 % of them (random: 2.5/1.6/1.6 %), extents (0.32, 0.84, 0.90)/
+  // (0.31, 0.77, 0.86)/(0.22, 0.53, 0.72) mm against R/2 = 0.875 mm, its normal 24/7/44 degrees from the
+  // axis. Case 1's: 12/20/11 %, widths 0.31/0.34/0.29 mm: scattered, no band.
+  std::vector<std::string> frames = small_dogbone;
+  frames.insert(frames.end(), {"output.vtk=true", "output.vtk_every=0"});
+  const double gauge_radius = 3.5e-3 / 2;
+  EXPECT_TRUE(is_band(localise_last_frame(run_example("case3", frames), "shear_strain", 0.02), gauge_radius));
+  EXPECT_FALSE(is_band(localise_last_frame(run_example("case1", frames), "shear_strain", 0.02), gauge_radius));
+}
+
+namespace {
+
 // The small cylinder with the scheme and seed given.
 Curve cylinder(const std::string& scheme, int seed, std::vector<std::string> extra = {}) {
   extra.push_back("hardening.scheme=" + scheme);
@@ -161,19 +225,32 @@ TEST(Hardening, SmallerAlphaHardensMore) {
   EXPECT_GT(number(a2, "ultimate_stress_Pa"), number(a20, "ultimate_stress_Pa"));
 }
 
-TEST(Hardening, NeighbourSchemeHardensMoreThanSelfOnEveryPacking) {
-  // Scheme (ii) is scheme (i) plus 0.2 % on the bonds sharing an element, so on the same packing it must
-  // flow higher. Measured (mean stress at 2-3 % strain, MPa, seeds 1/2/3): (i) 1300/1297/1262,
-  // (ii) 1351/1344/1303, (iii) α = 5 1318/1320/1266. The paper found the schemes insensitive; here
-  // (ii) is 3.6-3.9 % above (i) on every packing, about the spread of one scheme over packings
-  // (3.0 %), so they agree only to within that spread (README, "Hardening on the small cylinder").
-  for (int seed : {1, 2, 3}) {
-    const double self = mean_stress(cylinder("self", seed), 0.02, 0.03);
-    const double neighbour = mean_stress(cylinder("neighbour", seed), 0.02, 0.03);
-    std::cout << "seed " << seed << ": mean stress at 2-3 %, (i) " << self / 1e6 << " MPa, (ii) " << neighbour / 1e6
-              << " MPa\n";
-    EXPECT_GT(neighbour, self) << "seed " << seed;
+TEST(Hardening, SchemesAgreeWithinThePackingSpreadNeighbourAboveSelfOnEachPacking) {
+  // Mean stress at 2-3 % strain of each scheme ((i) self, (ii) neighbour, (iii) exponential α = 5) on
+  // packings 1-10. Scheme (ii) is scheme (i) plus 0.2 % on the bonds sharing an element, so on the same
+  // packing it must flow higher. The paper found the schemes insensitive: the difference of any two
+  // schemes' means must be below the spread of one scheme over packings (the pooled standard deviation).
+  // Measured: means (i) 1280, (ii) 1316, (iii) 1296 MPa, standard deviations 32, 44, 35 (pooled 38) MPa;
+  // (ii) lies 0.7-4.7 % above (i), packing by packing.
+  const std::vector<std::string> schemes = {"self", "neighbour", "exponential"};
+  const int packings = 10;
+  std::vector<std::vector<double>> flow(schemes.size());
+  for (int seed = 1; seed <= packings; ++seed)
+    for (std::size_t k = 0; k < schemes.size(); ++k) flow[k].push_back(mean_stress(cylinder(schemes[k], seed), 0.02, 0.03));
+  std::vector<double> mean(schemes.size());
+  double pooled_variance = 0;
+  for (std::size_t k = 0; k < schemes.size(); ++k) {
+    for (double f : flow[k]) mean[k] += f / packings;
+    double variance = 0;
+    for (double f : flow[k]) variance += (f - mean[k]) * (f - mean[k]) / (packings - 1);
+    pooled_variance += variance / static_cast<double>(schemes.size());
+    std::cout << schemes[k] << ": mean " << mean[k] / 1e6 << " MPa, standard deviation " << std::sqrt(variance) / 1e6
+              << " MPa over " << packings << " packings\n";
   }
+  for (int p = 0; p < packings; ++p) EXPECT_GT(flow[1][p], flow[0][p]) << "packing " << p + 1;
+  for (std::size_t a = 0; a < schemes.size(); ++a)
+    for (std::size_t b = a + 1; b < schemes.size(); ++b)
+      EXPECT_LT(std::abs(mean[a] - mean[b]), std::sqrt(pooled_variance)) << schemes[a] << " against " << schemes[b];
 }
 
 namespace {
@@ -227,7 +304,7 @@ TEST(Nimonic75, CalibratedModelStaysInTheReferenceBandToTenPercent) {
 TEST(Nimonic75, CalibratedModelStretchesPastThirtyPercentBeforeFracture) {
   // At twice the shipped rate (0.125 m/s, half the run time; its stress lies 1.0-1.7 % above the
   // shipped rate's to 10 %), stopped at 31 % strain: it must get there without fracture.
-  // Measured to fracture: STRAINS_HERE.
+  // Measured to fracture (extensometer strain): 41.7 % (seed 1), 36.6 % (seed 2).
   const Curve c = run_example("nimonic75", {"loading.velocity=0.125", "loading.max_strain=0.31"});
   EXPECT_FALSE(c.summary.at("fractured").get<bool>());
   EXPECT_GE(*std::max_element(c.strain.begin(), c.strain.end()), 0.30);

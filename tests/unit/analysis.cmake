@@ -4,3 +4,5 @@ demcp_add_test(test_curve_metrics SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/tes
   LIBS demcp_analysis)
 demcp_add_test(test_integrity SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_integrity.cpp
   LIBS demcp_analysis)
+demcp_add_test(test_localisation SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_localisation.cpp
+  LIBS demcp_analysis)

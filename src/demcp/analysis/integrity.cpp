@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace demcp {
 
@@ -29,33 +28,17 @@ std::size_t count_escaped(std::span<const Vec3> x, std::span<const Motion> motio
   return n;
 }
 
-PieceCounter::PieceCounter(std::size_t n_elements) : parent_(n_elements), size_(n_elements) {}
-
-std::uint32_t PieceCounter::root(std::uint32_t e) {
-  while (parent_[e] != e) {
-    parent_[e] = parent_[parent_[e]];
-    e = parent_[e];
-  }
-  return e;
-}
-
 Pieces PieceCounter::count(const Bonds& bonds) {
-  std::iota(parent_.begin(), parent_.end(), 0u);
-  std::fill(size_.begin(), size_.end(), 1u);
-  for (std::size_t b = 0; b < bonds.size(); ++b) {
-    if (bonds.state[b] != BondState::intact) continue;
-    std::uint32_t a = root(bonds.i[b]), c = root(bonds.j[b]);
-    if (a == c) continue;
-    if (size_[a] < size_[c]) std::swap(a, c);
-    parent_[c] = a;
-    size_[a] += size_[c];
-  }
+  sets_.reset();
+  for (std::size_t b = 0; b < bonds.size(); ++b)
+    if (bonds.state[b] == BondState::intact) sets_.join(bonds.i[b], bonds.j[b]);
   Pieces p;
-  for (std::uint32_t e = 0; e < parent_.size(); ++e) {
-    if (parent_[e] != e) continue;
-    if (size_[e] == 1) ++p.free_elements;
+  for (std::uint32_t e = 0; e < sets_.items(); ++e) {
+    if (!sets_.is_root(e)) continue;
+    const std::size_t size = sets_.root_size(e);
+    if (size == 1) ++p.free_elements;
     else ++p.pieces;
-    p.largest = std::max<std::size_t>(p.largest, size_[e]);
+    p.largest = std::max(p.largest, size);
   }
   return p;
 }

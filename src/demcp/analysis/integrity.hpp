@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "demcp/analysis/disjoint_sets.hpp"
 #include "demcp/core/bonds.hpp"
 #include "demcp/core/elements.hpp"
 
@@ -31,17 +32,15 @@ struct Pieces {
 };
 
 // Connected components of the graph whose vertices are elements and whose edges are intact bonds,
-// by union-find (union by size, path halving) into buffers sized once for n elements.
+// by union-find into buffers sized once for n elements.
 class PieceCounter {
  public:
-  explicit PieceCounter(std::size_t n_elements);
+  explicit PieceCounter(std::size_t n_elements) : sets_(n_elements) {}
   // Every bond's ends must be < n_elements (as assembly and the checkpoint reader ensure).
   Pieces count(const Bonds& bonds);
 
  private:
-  std::uint32_t root(std::uint32_t e);
-  std::vector<std::uint32_t> parent_;
-  std::vector<std::uint32_t> size_;
+  DisjointSets sets_;
 };
 
 }  // namespace demcp

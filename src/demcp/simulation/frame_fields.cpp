@@ -103,6 +103,8 @@ FrameFieldsSummary write_fields_between_frames(const std::filesystem::path& ref_
     s.shear_strain_max = std::max(s.shear_strain_max, f.shear_strain[e]);
   }
   s.F_macro = f.F_macro;
+  s.shear_localisation = localise(f.shear_strain, localisation_fraction, bi, bj, x_ref);
+  s.volumetric_localisation = localise(f.volumetric_strain, localisation_fraction, bi, bj, x_ref);
 
   std::vector<VtuField> point_fields;
   if (cr != cur.point_fields.end()) point_fields.push_back({"radius", 1, cr->second.values.data()});

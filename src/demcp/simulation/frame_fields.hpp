@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <filesystem>
 
+#include "demcp/analysis/localisation.hpp"
 #include "demcp/core/math.hpp"
 
 namespace demcp {
@@ -18,7 +19,11 @@ struct FrameFieldsSummary {
   Mat3 F_macro = Mat3::Identity();
   double d2min_mean = 0, d2min_max = 0;  // m²
   double shear_strain_mean = 0, shear_strain_max = 0;
+  // Where the largest 2 % of shear_strain and of volumetric_strain lie (clusters over the cage bonds at
+  // REF's positions): shear bands, dilatation clusters (analysis/localisation.hpp).
+  Localisation shear_localisation, volumetric_localisation;
 };
+inline constexpr double localisation_fraction = 0.02;
 
 // Reads both frames (InputError, exit 2: unreadable, not a demcp frame, other element count or radii),
 // writes `out` atomically: CUR's points and bonds with displacement (CUR − REF), d2min, d2min_affine,
