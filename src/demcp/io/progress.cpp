@@ -43,9 +43,9 @@ std::string format_rate(double per_second) {
 
 bool stdout_is_terminal() { return ::isatty(STDOUT_FILENO) == 1; }
 
-ProgressLine::ProgressLine(double total_work, bool is_terminal, bool quiet, std::ostream& out,
+ProgressLine::ProgressLine(double elements, bool is_terminal, bool quiet, std::ostream& out,
                            std::function<double()> clock)
-    : total_work_(total_work), is_terminal_(is_terminal), quiet_(quiet), out_(out),
+    : elements_(elements), is_terminal_(is_terminal), quiet_(quiet), out_(out),
       clock_(clock ? std::move(clock) : std::function<double()>(steady_seconds)) {}
 
 std::string ProgressLine::format(std::int64_t step, double fraction_done, const Fields& fields, double now) const {
@@ -53,9 +53,8 @@ std::string ProgressLine::format(std::int64_t step, double fraction_done, const 
   for (const auto& [label, value] : fields) line += fmt::format("  {} {}", label, value);
   const double elapsed = now - t0_;
   const double progressed = fraction_done - f0_;
-  const bool measured = elapsed > 0.0 && progressed > 0.0;
-  const double rate = measured ? progressed * total_work_ / elapsed : NAN;
-  const double eta = measured ? (1.0 - fraction_done) * elapsed / progressed : NAN;
+  const double rate = elapsed > 0.0 && step > step0_ ? static_cast<double>(step - step0_) * elements_ / elapsed : NAN;
+  const double eta = elapsed > 0.0 && progressed > 0.0 ? (1.0 - fraction_done) * elapsed / progressed : NAN;
   line += fmt::format("  {} el-steps/s  ETA {}", format_rate(rate), format_duration(eta));
   return line;
 }
@@ -80,6 +79,7 @@ void ProgressLine::update(std::int64_t step, double fraction_done, const Fields&
     started_ = true;
     t0_ = now;
     f0_ = fraction_done;
+    step0_ = step;
   }
   const std::string line = format(step, fraction_done, fields, now);
   if (is_terminal_ && printed_ && now - last_print_ < terminal_interval_s) {

@@ -27,14 +27,15 @@ class ProgressLine {
  public:
   using Fields = std::vector<std::pair<std::string, std::string>>;
 
-  // total_work: the work of the whole run in element-steps (elements x steps), so the rate reads in
-  // el-steps/s. clock: seconds on a monotonic clock (std::chrono::steady_clock by default).
-  ProgressLine(double total_work, bool is_terminal, bool quiet, std::ostream& out,
+  // elements: the work of one step, so the rate reads in el-steps/s. clock: seconds on a monotonic
+  // clock (std::chrono::steady_clock by default).
+  ProgressLine(double elements, bool is_terminal, bool quiet, std::ostream& out,
                std::function<double()> clock = {});
 
-  // Reports `step` with `fraction_done` in [0, 1] and caller-formatted (label, value) fields. Rate
-  // and ETA come from the fraction done since the first update over the wall time since then (a
-  // restarted run starts at its own fraction). On a terminal it prints at most every 0.5 s (the
+  // Reports `step` with `fraction_done` in [0, 1] and caller-formatted (label, value) fields. The rate
+  // is the steps since the first update times `elements` over the wall time since then; the ETA is the
+  // fraction left at the pace of the fraction done since then (a restarted run starts at its own step
+  // and fraction). On a terminal it prints at most every 0.5 s (the
   // latest suppressed update is drawn by finish()); otherwise every call prints one line.
   void update(std::int64_t step, double fraction_done, const Fields& fields);
 
@@ -45,7 +46,7 @@ class ProgressLine {
   std::string format(std::int64_t step, double fraction_done, const Fields& fields, double now) const;
   void draw(const std::string& line);
 
-  double total_work_;
+  double elements_;
   bool is_terminal_;
   bool quiet_;
   std::ostream& out_;
@@ -53,6 +54,7 @@ class ProgressLine {
   bool started_ = false;
   double t0_ = 0.0;
   double f0_ = 0.0;
+  std::int64_t step0_ = 0;
   double last_print_ = 0.0;
   bool printed_ = false;
   std::string pending_;

@@ -308,8 +308,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   };
   auto checkpoint = [&]() { checkpoints.write(s.step, capture(s, st, checks, hash)); };
 
-  ProgressLine progress(static_cast<double>(s.elements.size()) * static_cast<double>(max_steps),
-                        stdout_is_terminal(), opt.quiet, log);
+  ProgressLine progress(static_cast<double>(s.elements.size()), stdout_is_terminal(), opt.quiet, log);
   if (!resumed) {
     record();
     write_vtk_frame();

@@ -44,21 +44,21 @@ struct FakeClock {
 
 const ProgressLine::Fields fields{{"strain", "0.0312"}, {"stress", "412.3 MPa"}, {"broken", "1032"}};
 
-TEST(ProgressLine, PlainLinePerUpdateWithRateAndEtaFromFractionDone) {
+TEST(ProgressLine, PlainLinePerUpdateWithRateFromStepsAndEtaFromFractionDone) {
   std::ostringstream out;
   FakeClock clock;
-  ProgressLine p(1e9, false, false, out, clock.fn());
+  ProgressLine p(1000.0, false, false, out, clock.fn());
   clock.t = 10.0;
   p.update(12000, 0.2, fields);  // the reference point: no rate yet
   clock.t = 20.0;
-  p.update(18000, 0.3, fields);  // 0.1 of the run in 10 s: 1e8 el-steps in 10 s, 0.7 left = 70 s
+  p.update(18000, 0.3, fields);  // 6000 steps of 1000 elements in 10 s; 0.1 of the run in 10 s, 0.7 left = 70 s
   clock.t = 20.1;
-  p.update(18100, 0.3, fields);  // not rate-limited off a terminal; 0.7 * 10.1 s / 0.1 = 70.7 s
+  p.update(18100, 0.3, fields);  // not rate-limited off a terminal; 6.1e6 / 10.1 s; 0.7 * 10.1 s / 0.1 = 70.7 s
   p.finish();
   EXPECT_EQ(out.str(),
             "step 12000  strain 0.0312  stress 412.3 MPa  broken 1032  -- el-steps/s  ETA --:--\n"
-            "step 18000  strain 0.0312  stress 412.3 MPa  broken 1032  1.0e7 el-steps/s  ETA 1:10\n"
-            "step 18100  strain 0.0312  stress 412.3 MPa  broken 1032  9.9e6 el-steps/s  ETA 1:11\n");
+            "step 18000  strain 0.0312  stress 412.3 MPa  broken 1032  6.0e5 el-steps/s  ETA 1:10\n"
+            "step 18100  strain 0.0312  stress 412.3 MPa  broken 1032  6.0e5 el-steps/s  ETA 1:11\n");
 }
 
 TEST(ProgressLine, TerminalRedrawsOneLineAtMostEveryHalfSecond) {
@@ -71,7 +71,7 @@ TEST(ProgressLine, TerminalRedrawsOneLineAtMostEveryHalfSecond) {
   const std::string first = out.str();
   EXPECT_EQ(std::count(first.begin(), first.end(), '\r'), 1);
   clock.t = 0.5;
-  p.update(2, 0.25, {});  // drawn: 100 * 0.25 / 0.5 s = 50 el-steps/s, 0.75 left at 0.5 s per 0.25 = 1.5 s
+  p.update(2, 0.25, {});  // drawn: 2 * 100 / 0.5 s = 400 el-steps/s, 0.75 left at 0.5 s per 0.25 = 1.5 s
   clock.t = 0.9;
   p.update(3, 0.45, {});  // suppressed, drawn by finish
   const std::string before_finish = out.str();
@@ -80,23 +80,23 @@ TEST(ProgressLine, TerminalRedrawsOneLineAtMostEveryHalfSecond) {
   const std::string s = out.str();
   EXPECT_EQ(s,
             "\rstep 0  -- el-steps/s  ETA --:--"
-            "\rstep 2  50 el-steps/s  ETA 0:02 "  // one blank over the longer "--:--" line
-            "\rstep 3  50 el-steps/s  ETA 0:01\n");
+            "\rstep 2  400 el-steps/s  ETA 0:02"  // as long as the line before: nothing to blank
+            "\rstep 3  333 el-steps/s  ETA 0:01\n");  // 300 / 0.9 s
 }
 
 TEST(ProgressLine, TerminalBlanksTheRestOfALongerPreviousLine) {
   std::ostringstream out;
   FakeClock clock;
-  ProgressLine p(10.0, true, false, out, clock.fn());
-  p.update(123456, 0.0, {{"note", "a long value"}});
+  ProgressLine p(1.0, true, false, out, clock.fn());
+  p.update(0, 0.0, {{"note", "a long value"}});
   clock.t = 1.0;
-  p.update(1, 0.5, {});
+  p.update(5, 0.5, {});
   p.finish();
   const std::string s = out.str();
   const std::size_t second = s.rfind('\r');
   const std::string first_line = s.substr(1, second - 1);
   const std::string second_line = s.substr(second + 1, s.size() - second - 2);
-  const std::string expected = "step 1  5 el-steps/s  ETA 0:01";
+  const std::string expected = "step 5  5 el-steps/s  ETA 0:01";
   ASSERT_GT(first_line.size(), expected.size());
   EXPECT_EQ(second_line, expected + std::string(first_line.size() - expected.size(), ' '));
 }
