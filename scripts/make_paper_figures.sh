@@ -11,7 +11,7 @@
 # RESULTS_DIR (default results/paper) gets one run folder per config; a folder that already holds a
 # summary.json is reused, so a second call only re-plots. IMAGES_DIR defaults to docs/images.
 # DEMCP (default build/apps/demcp) and THREADS (default: all cores) choose the binary and threads.
-# The configs run as they are (no --set shortening): 11 min in all on one thread of a shared 2-core
+# The configs run as they are (no --set shortening): about 3 min in all on one thread of the 2-core
 # machine (measured; README "Paper figures"). Only Cases 1 and 3 write
 # VTU frames (every 1000 steps); the others need only their curves.
 set -euo pipefail
