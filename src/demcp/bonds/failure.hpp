@@ -30,6 +30,14 @@ inline bool may_reform(double gap_opening, double slip, double delta_max) {
   return std::max(gap_opening, slip) < delta_max;
 }
 
+// One hardening increment h of a shear strength τ_c: τ_c(1 + h) (MODEL.md §5), or with a saturation
+// strength τ_sat > 0, τ_c(1 + h(1 − τ_c/τ_sat)): the increment vanishes as τ_c approaches τ_sat (a
+// Voce-like law), and a bond at or above τ_sat no longer hardens.
+inline double hardened_strength(double strength, double h, double saturation) {
+  const double room = saturation > 0 ? std::max(0.0, 1.0 - strength / saturation) : 1.0;
+  return strength * (1.0 + h * room);
+}
+
 // Scheme (iii): increment at distance d between bond centres, h0 exp(-α d / d̄), zero below the cutoff.
 inline double exponential_hardening(double h0, double alpha, double distance, double mean_diameter,
                                     double cutoff) {

@@ -199,6 +199,10 @@ const std::vector<ParamSpec>& parameter_table() {
        .doc = "h₀ of the exponential scheme: the increase at zero distance."},
       {.key = "hardening.cutoff", .type = real, .default_value = "1e-5", .min = 0,
        .doc = "The exponential scheme skips increases h below this, which bounds its reach."},
+      {.key = "hardening.saturation_strength", .type = real, .unit = "Pa", .default_value = "0", .min = 0,
+       .doc = "τ_sat of a Voce-like saturation, every scheme: each increase becomes "
+              "τ_c ← τ_c(1 + h(1 − τ_c/τ_sat)), so shear strengths approach τ_sat and the flow stress "
+              "levels off; 0 means none (MODEL.md §5 as written)."},
 
       {.key = "manybody.type", .type = choice, .default_value = "none",
        .choices = {"none", "volumetric", "local_strain"},

@@ -36,6 +36,7 @@ struct HardeningModel {
   double alpha = 5.0;
   double h0 = 0.016;
   double cutoff = 1e-5;
+  double saturation_strength = 0;  // τ_sat (Pa); 0: none (bonds/failure.hpp hardened_strength)
 };
 
 struct DampingModel {

@@ -89,6 +89,7 @@ Model model_from_config(const Config& c) {
   h.alpha = c.get_real("hardening.alpha");
   h.h0 = c.get_real("hardening.h0");
   h.cutoff = c.get_real("hardening.cutoff");
+  h.saturation_strength = c.get_real("hardening.saturation_strength");
   m.damping.local = c.get_real("dynamics.damping");
   m.damping.viscous = c.get_real("dynamics.viscous_damping");
   m.contact.enabled = c.get_bool("contact.enabled");

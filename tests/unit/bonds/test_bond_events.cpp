@@ -80,6 +80,23 @@ TEST(Hardening, ExponentialDecayAndReach) {
   EXPECT_EQ(exponential_hardening(0.016, 2.0, reach * (1 + 1e-6), 1.0, 1e-5), 0.0);
 }
 
+TEST(Hardening, SaturationStrengthBoundsTheStrength) {
+  EXPECT_EQ(hardened_strength(100e6, 0.016, 0.0), 100e6 * 1.016);  // none: MODEL.md §5 as written
+  EXPECT_NEAR(hardened_strength(100e6, 0.016, 400e6), 100e6 * (1 + 0.016 * 0.75), 1e-6);
+  EXPECT_EQ(hardened_strength(400e6, 0.016, 400e6), 400e6);  // at τ_sat: no increase
+  EXPECT_EQ(hardened_strength(500e6, 0.016, 400e6), 500e6);  // above (stronger from the start): none either
+  // Repeated increments approach τ_sat from below and never pass it: each shrinks the gap by the factor
+  // 1 - h τ/τ_sat, so 1000 of them leave about (1 - 0.016)^1000 ≈ 1e-7 of it.
+  double tau = 100e6;
+  for (int k = 0; k < 1000; ++k) {
+    const double next = hardened_strength(tau, 0.016, 400e6);
+    ASSERT_GT(next, tau);
+    ASSERT_LT(next, 400e6);
+    tau = next;
+  }
+  EXPECT_NEAR(tau, 400e6, 1e-6 * 400e6);
+}
+
 TEST(Hardening, NeighbourSchemeHardensSharedElementBondsOnly) {
   // A 4-element chain 0-1-2-3: bonds b0(0,1), b1(1,2), b2(2,3). Reforming b0 hardens b0 by h_self and
   // b1 (shares element 1) by h1; b2 only in the next-nearest variant.
