@@ -257,7 +257,7 @@ namespace {
 
 // One point of the Nimonic 75 600 °C estimate with its band (data/nimonic75_600C_estimate.csv).
 struct BandPoint {
-  double strain, low, high;  // strain, band (Pa)
+  double strain, target, low, high;  // strain, reference stress and its band (Pa)
 };
 
 std::vector<BandPoint> nimonic75_band() {
@@ -271,7 +271,7 @@ std::vector<BandPoint> nimonic75_band() {
     std::vector<double> cells;
     std::string cell;
     for (std::stringstream r(line); std::getline(r, cell, ',');) cells.push_back(std::stod(cell));
-    if (cells.at(0) > 0) band.push_back({cells.at(0), cells.at(2) * 1e6, cells.at(3) * 1e6});
+    if (cells.at(0) > 0) band.push_back({cells.at(0), cells.at(1) * 1e6, cells.at(2) * 1e6, cells.at(3) * 1e6});
   }
   return band;
 }
@@ -296,6 +296,8 @@ TEST(Nimonic75, CalibratedModelStaysInTheReferenceBandToTenPercent) {
   const Curve c = run_example("nimonic75", {"loading.max_strain=0.102"});
   for (const BandPoint& p : band) {
     const double s = stress_at(c, p.strain);
+    std::cout << "strain " << p.strain * 100 << " %: " << s / 1e6 << " MPa, reference " << p.target / 1e6 << " MPa ("
+              << (s / p.target - 1) * 100 << " %), band " << p.low / 1e6 << "-" << p.high / 1e6 << " MPa\n";
     EXPECT_GE(s, p.low) << "at strain " << p.strain;
     EXPECT_LE(s, p.high) << "at strain " << p.strain;
   }
