@@ -6,6 +6,7 @@
 #   bonds.modulus        the elastic slope, E ≈ 184 GPa (the assembly gives E ≈ 0.48 × the bond modulus)
 #   bonds.shear_strength the 0.2 % offset yield, 240 MPa (the first bonds to slip)
 #   hardening.h0         the rise of the flow stress from 265 MPa at 1 % to 420 MPa at 10 %
+#   hardening.saturation_strength  the ultimate stress, about 600 MPa: shear strengths level off at τ_sat
 #   bonds.reform_limit   the elongation, about 40 %: slip beyond δ_max is damage, and the specimen necks
 base: hardening_exponential_cylinder.yaml
 name: nimonic75
@@ -15,7 +16,8 @@ bonds:
   reform_limit: 0.95
   rewiring: true
 hardening:
-  h0: 0.004
+  h0: 0.012
+  saturation_strength: 270e6
 loading:
   velocity: 0.0625
   max_strain: 0.5

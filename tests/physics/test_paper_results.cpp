@@ -6,7 +6,7 @@
 // elements). Thresholds are set from the spread measured over seeds 1-3, or 1-10 for the schemes'
 // agreement (numbers in the comments).
 // The calibrated Nimonic 75 model (examples/paper/nimonic75.yaml) runs slowly and far, and is checked
-// against the reference band itself: about 5 and 9 minutes on one core.
+// against the reference band itself: about 5 and 10 minutes on one core.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -290,7 +290,7 @@ double stress_at(const Curve& c, double eps) {
 
 TEST(Nimonic75, CalibratedModelStaysInTheReferenceBandToTenPercent) {
   // examples/paper/nimonic75.yaml as shipped (0.0625 m/s), stopped past 10 % strain. Measured
-  // (seed 1): 193, 238, 253, 279, 316, 391 MPa at 0.109, 0.33, 1, 2, 5, 10 %.
+  // (seed 1): 191, 237, 261, 284, 334, 377, 404 MPa at 0.109, 0.33, 1, 2, 5, 8, 10 %.
   const std::vector<BandPoint> band = nimonic75_band();
   ASSERT_EQ(band.size(), 7u);
   const Curve c = run_example("nimonic75", {"loading.max_strain=0.102"});
@@ -303,11 +303,16 @@ TEST(Nimonic75, CalibratedModelStaysInTheReferenceBandToTenPercent) {
   }
 }
 
-TEST(Nimonic75, CalibratedModelStretchesPastThirtyPercentBeforeFracture) {
-  // At twice the shipped rate (0.125 m/s, half the run time; its stress lies 1.0-1.7 % above the
-  // shipped rate's to 10 %), stopped at 31 % strain: it must get there without fracture.
-  // Measured to fracture (extensometer strain): 41.7 % (seed 1), 36.6 % (seed 2).
-  const Curve c = run_example("nimonic75", {"loading.velocity=0.125", "loading.max_strain=0.31"});
-  EXPECT_FALSE(c.summary.at("fractured").get<bool>());
+TEST(Nimonic75, CalibratedModelStretchesPastThirtyPercentAndPeaksInTheReferenceBand) {
+  // At twice the shipped rate (0.125 m/s, half the run time; its stress lies within 2 % of the shipped
+  // rate's to 10 %), on to fracture: it must stretch past 30 % (the paper's specimens broke before 8 %)
+  // and its ultimate stress must lie in the reference's 560-630 MPa (../shared/reference/nimonic75.md,
+  // an estimate). Measured: ultimate 605 MPa at 30.2 %, fracture at 34.7 % (seed 1); 597 MPa at 28.0 %,
+  // fracture at 47.2 % (seed 2).
+  const Curve c = run_example("nimonic75", {"loading.velocity=0.125"});
+  EXPECT_TRUE(c.summary.at("fractured").get<bool>());
   EXPECT_GE(*std::max_element(c.strain.begin(), c.strain.end()), 0.30);
+  const double ultimate = number(c, "ultimate_stress_Pa");
+  EXPECT_GE(ultimate, 560e6);
+  EXPECT_LE(ultimate, 630e6);
 }
