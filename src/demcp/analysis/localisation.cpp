@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -30,17 +31,14 @@ Clusters find_clusters(std::span<const std::uint8_t> marked, std::span<const std
   DisjointSets sets(marked.size());
   for (std::size_t b = 0; b < i.size(); ++b)
     if (marked[i[b]] && marked[j[b]]) sets.join(i[b], j[b]);
-  // Number the clusters by size, largest first; equal sizes in the order of their lowest element.
+  // Number the clusters by size, largest first; equal sizes in the order of their lowest element (the
+  // order in which the ascending scan meets their roots, kept by the stable sort).
   std::vector<std::uint32_t> roots;
+  std::vector<std::uint8_t> seen(marked.size(), 0);
   for (std::uint32_t e = 0; e < marked.size(); ++e)
-    if (marked[e] && sets.is_root(e)) roots.push_back(e);
-  std::vector<std::uint32_t> first(marked.size(), Clusters::none);  // a root's lowest element
-  for (std::uint32_t e = 0; e < marked.size(); ++e)
-    if (marked[e]) first[sets.root(e)] = std::min(first[sets.root(e)], e);
-  std::sort(roots.begin(), roots.end(), [&](std::uint32_t a, std::uint32_t b) {
-    if (sets.root_size(a) != sets.root_size(b)) return sets.root_size(a) > sets.root_size(b);
-    return first[a] < first[b];
-  });
+    if (marked[e] && !std::exchange(seen[sets.root(e)], 1)) roots.push_back(sets.root(e));
+  std::stable_sort(roots.begin(), roots.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return sets.root_size(a) > sets.root_size(b); });
   std::vector<std::uint32_t> index_of_root(marked.size(), Clusters::none);
   Clusters c;
   for (std::uint32_t k = 0; k < roots.size(); ++k) {

@@ -29,8 +29,9 @@ std::uint32_t next_stamp(System& s) {
 }
 
 void harden(System& s, std::uint32_t b, double h) {
+  if (s.bonds.state[b] != BondState::intact) return;
   double& strength = s.bonds.shear_strength[b];
-  if (s.bonds.state[b] == BondState::intact) strength = hardened_strength(strength, h, s.model.hardening.saturation_strength);
+  strength = hardened_strength(strength, h, s.model.hardening.saturation_strength);
 }
 
 template <class Visit>
