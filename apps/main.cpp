@@ -17,6 +17,8 @@
 #include "demcp/simulation/frame_fields.hpp"
 #include "demcp/simulation/tensile_run.hpp"
 #include "demcp/util/error.hpp"
+#include "demcp/util/output_files.hpp"
+#include "demcp/util/process.hpp"
 
 namespace fs = std::filesystem;
 using namespace demcp;
@@ -35,9 +37,13 @@ Config load(const CommonArgs& a, std::vector<std::string> extra_sets = {}) {
   return a.config.empty() ? default_config(sets) : load_config(a.config, sets);
 }
 
-// A run never overwrites an earlier one: an explicit --out must be new or empty.
+// A run never overwrites an earlier one: an explicit --out must be new or empty (checked here to
+// fail before the set-up; run_tensile_test claims it atomically), results/<name> is numbered.
 fs::path output_dir(const CommonArgs& a, const Config& c) {
-  if (a.out.empty()) return default_output_dir(c.get_string("name"));
+  const std::string& name = c.get_string("name");
+  const std::string problem = run_name_problem(name);
+  c.require(problem.empty(), "name", problem + "; results go to results/<name>/, which must stay inside results/");
+  if (a.out.empty()) return fs::path("results") / name;
   const fs::path out = a.out;
   if (fs::exists(out) && !fs::is_empty(out))
     throw InputError("--out " + a.out + ": the folder already holds files; choose a new folder or remove it");
@@ -64,6 +70,7 @@ int run_command(const CommonArgs& a, bool quiet, int threads, std::int64_t max_s
   const Config c = load(a, extra);
   RunOptions o;
   o.out_dir = output_dir(a, c);
+  o.numbered_out_dir = a.out.empty();
   o.quiet = quiet;
   o.threads = threads;
   o.max_steps = max_steps;
@@ -94,6 +101,19 @@ fs::path command_output_dir(const CommonArgs& a, const std::string& fallback) {
   const fs::path out = a.out.empty() ? fs::path("results") / fallback : fs::path(a.out);
   fs::create_directories(out);
   return out;
+}
+
+// An earlier result is replaced only with --force; the check before the work fails fast, the
+// exclusive write at the end holds against a command started at the same time. Temporary files a
+// killed command left for `path` go first.
+void check_result_file(const fs::path& path, const std::vector<fs::path>& inputs, bool force, const std::string& what) {
+  remove_stale_temp_files_of(path);
+  check_output_file(path, inputs, force, what);
+}
+
+void write_result(const fs::path& path, const std::string& content, bool force) {
+  if (force) write_file_atomically(path, content);
+  else write_new_file_atomically(path, content);
 }
 
 }  // namespace
@@ -138,6 +158,8 @@ int main(int argc, char** argv) {
   elastic->add_option("--out", elastic_args.out, "Output folder (default results/elastic/)");
   elastic->add_option("--set", elastic_args.sets, "Override a key");
   add_target_options(elastic, elastic_target);
+  bool elastic_force = false;
+  elastic->add_flag("--force", elastic_force, "Replace an earlier stiffness.json in the output folder");
   bool check_stability_flag = false;
   elastic->add_flag("--check-stability", check_stability_flag,
                     "Also check stability: smallest eigenvalue of the mass-weighted Hessian and Born criterion");
@@ -151,6 +173,8 @@ int main(int argc, char** argv) {
   fit->add_option("--model", fit_model, "pair: direction-dependent bonds only; manybody: plus the local-strain term")
       ->check(CLI::IsMember({"pair", "manybody"}));
   add_target_options(fit, fit_target);
+  bool fit_force = false;
+  fit->add_flag("--force", fit_force, "Replace an earlier fit.json in the output folder");
 
   CommonArgs map_args;
   auto* map = app.add_subcommand("map", "The (C12/C11, C44/C11) domain each stiffness distribution reaches");
@@ -162,6 +186,8 @@ int main(int argc, char** argv) {
   fields->add_option("ref", fields_ref, "Reference frame (.vtu written by demcp run)")->required();
   fields->add_option("cur", fields_cur, "Current frame (.vtu of the same run)")->required();
   fields->add_option("--out", fields_out, "VTU to write (default: beside CUR, <CUR>_fields.vtu)");
+  bool fields_force = false;
+  fields->add_flag("--force", fields_force, "Replace an earlier output VTU (never REF or CUR)");
 
   try {
     app.parse(argc, argv);
@@ -177,8 +203,11 @@ int main(int argc, char** argv) {
     if (*elastic) {
       const Config c = load(elastic_args);
       const fs::path out = command_output_dir(elastic_args, "elastic");
+      std::vector<fs::path> inputs;
+      if (!elastic_args.config.empty()) inputs.emplace_back(elastic_args.config);
+      check_result_file(out / "stiffness.json", inputs, elastic_force, "elastic: output");
       const ElasticReport r = elastic_report(c, check_stability_flag);
-      write_file_atomically(out / "stiffness.json", stiffness_json(r));
+      write_result(out / "stiffness.json", stiffness_json(r), elastic_force);
       std::cout << "C11 " << r.crystal.C11 / 1e9 << " GPa, C12 " << r.crystal.C12 / 1e9 << " GPa, C44 "
                 << r.crystal.C44 / 1e9 << " GPa (crystal frame), Zener " << r.crystal.zener << ", K "
                 << r.iso.K / 1e9 << " GPa, G " << r.iso.G / 1e9 << " GPa; " << (out / "stiffness.json").string() << "\n";
@@ -202,8 +231,9 @@ int main(int argc, char** argv) {
       const auto t = fit_target.target();
       if (!t) throw InputError("fit: give --material ID or --C11, --C12 and --C44 (GPa)");
       const fs::path out = command_output_dir(fit_args, "fit");
+      check_result_file(out / "fit.json", {}, fit_force, "fit: output");
       const FitResult r = fit_model == "manybody" ? fit_manybody_model(*t, load(fit_args)) : fit_pair_model(*t, load(fit_args));
-      write_file_atomically(out / "fit.json", fit_json(r));
+      write_result(out / "fit.json", fit_json(r), fit_force);
       std::cout << "achieved C11 " << r.achieved.C11 / 1e9 << ", C12 " << r.achieved.C12 / 1e9 << ", C44 "
                 << r.achieved.C44 / 1e9 << " GPa; " << (r.reachable ? "reachable" : "NOT reachable: " + r.reason)
                 << "; " << (out / "fit.json").string() << "\n";
@@ -211,16 +241,20 @@ int main(int argc, char** argv) {
     }
     if (*map) {
       const fs::path out = command_output_dir(map_args, "map");
+      remove_stale_temp_files_of(out / "domain.csv");
       const DomainMap m = domain_map(load(map_args));
       write_domain_csv(m, out / "domain.csv");
-      const std::string cmd = "/usr/bin/python3 '" + std::string(DEMCP_SCRIPTS_DIR) + "/plot_domain.py' '" + out.string() + "'";
-      if (std::system(cmd.c_str()) != 0) std::cerr << "demcp: note: domain.png not written (needs /usr/bin/python3 with matplotlib)\n";
+      // An absolute folder, so that it is never taken for an option of the script.
+      if (run_program({"/usr/bin/python3", std::string(DEMCP_SCRIPTS_DIR) + "/plot_domain.py", fs::absolute(out).string()},
+                      false) != 0)
+        std::cerr << "demcp: note: domain.png not written (needs /usr/bin/python3 with matplotlib)\n";
       std::cout << m.points.size() << " points; " << (out / "domain.csv").string() << "\n";
       return 0;
     }
     if (*fields) {
       const fs::path cur = fields_cur;
       const fs::path out = fields_out.empty() ? cur.parent_path() / (cur.stem().string() + "_fields.vtu") : fs::path(fields_out);
+      check_result_file(out, {fields_ref, fields_cur}, fields_force, "fields: output");
       const FrameFieldsSummary r = write_fields_between_frames(fields_ref, fields_cur, out);
       const Mat3& F = r.F_macro;
       std::cout << r.elements << " elements, " << r.cage_bonds << " cage bonds (intact in REF), " << r.cage_bonds_broken

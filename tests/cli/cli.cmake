@@ -5,3 +5,10 @@ add_dependencies(test_cli demcp)
 # demcp fields and the plotting scripts (plot_cross_section.py, plot_paper_figures.py) on a small run.
 demcp_add_test(test_fields SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_fields.cpp LIBS demcp_io LABEL cli)
 add_dependencies(test_fields demcp)
+# No shell: user names and paths full of quotes, `;`, `$( )` and newlines are taken literally.
+demcp_add_test(test_no_shell SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_no_shell.cpp LABEL cli)
+add_dependencies(test_no_shell demcp)
+# Output folders claimed atomically, names kept inside results/, no result replaced without --force,
+# stale temporary files removed.
+demcp_add_test(test_output_files SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_output_files.cpp LIBS demcp_io LABEL cli)
+add_dependencies(test_output_files demcp)

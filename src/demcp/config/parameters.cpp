@@ -11,7 +11,8 @@ const std::vector<ParamSpec>& parameter_table() {
   using enum ParamType;
   static const std::vector<ParamSpec> table = {
       {.key = "name", .type = string, .default_value = "default",
-       .doc = "Run name; outputs go to results/<name>/ unless --out is given."},
+       .doc = "Run name; outputs go to results/<name>/ (results/<name>-2/, -3/... when taken) unless "
+              "--out is given. Not empty, '.' or '..', and no '/' or control character."},
       {.key = "seed", .type = integer, .default_value = "1", .min = 0,
        .doc = "Seed of every random choice (packing, grain seeds, orientations); the same seed "
               "reproduces a run."},

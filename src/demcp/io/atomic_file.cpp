@@ -2,6 +2,7 @@
 #include "demcp/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -9,6 +10,8 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+
+#include "demcp/util/error.hpp"
 
 namespace demcp {
 namespace {
@@ -56,8 +59,10 @@ std::filesystem::path atomic_temp_path(const std::filesystem::path& path) {
   return temp;
 }
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  const std::filesystem::path temp = atomic_temp_path(path);
+namespace {
+
+// Writes `content` to `temp` (the temporary name of `path`) and fsyncs it; on failure removes it.
+void write_temp(const std::filesystem::path& temp, const std::filesystem::path& path, std::string_view content) {
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail(path, "create '" + temp.string() + "'", errno);
   const auto abandon = [&](const std::string& what, int err) {
@@ -80,7 +85,71 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     ::unlink(temp.c_str());
     fail(path, "close", err);
   }
+}
+
+// The digits of a `.tmp.<pid>` suffix as a pid, or 0 when `name` has no such suffix.
+pid_t temp_file_pid(const std::string& name) {
+  const auto at = name.rfind(".tmp.");
+  if (at == std::string::npos || at == 0) return 0;
+  const std::string digits = name.substr(at + 5);
+  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return static_cast<pid_t>(std::stol(digits));
+}
+
+bool stale(pid_t pid) { return pid == ::getpid() || (::kill(pid, 0) != 0 && errno == ESRCH); }
+
+}  // namespace
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  const std::filesystem::path temp = atomic_temp_path(path);
+  write_temp(temp, path, content);
   rename_over(temp, path);
+}
+
+void write_new_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  const std::filesystem::path temp = atomic_temp_path(path);
+  write_temp(temp, path, content);
+  const int rc = ::link(temp.c_str(), path.c_str());
+  const int err = errno;
+  ::unlink(temp.c_str());
+  if (rc != 0 && err == EEXIST)
+    throw InputError("'" + path.string() + "' already exists (written meanwhile by another process?); it is kept");
+  if (rc != 0) fail(path, "link from '" + temp.string() + "'", err);
+  fsync_parent_folder(path);
+}
+
+std::size_t remove_stale_temp_files(const std::filesystem::path& dir, bool recursive) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  const auto visit = [&](const std::filesystem::directory_entry& e) {
+    const pid_t pid = temp_file_pid(e.path().filename().string());
+    if (pid > 0 && e.is_regular_file(ec) && stale(pid) && std::filesystem::remove(e.path(), ec)) ++removed;
+  };
+  if (recursive) {
+    for (auto it = std::filesystem::recursive_directory_iterator(dir, ec);
+         !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+      visit(*it);
+  } else {
+    for (auto it = std::filesystem::directory_iterator(dir, ec); !ec && it != std::filesystem::directory_iterator();
+         it.increment(ec))
+      visit(*it);
+  }
+  return removed;
+}
+
+std::size_t remove_stale_temp_files_of(const std::filesystem::path& path) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  const std::string prefix = path.filename().string() + ".tmp.";
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (auto it = std::filesystem::directory_iterator(dir, ec); !ec && it != std::filesystem::directory_iterator();
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const pid_t pid = temp_file_pid(name);
+    if (pid > 0 && it->is_regular_file(ec) && stale(pid) && std::filesystem::remove(it->path(), ec)) ++removed;
+  }
+  return removed;
 }
 
 AtomicOutputFile::AtomicOutputFile(std::filesystem::path path)

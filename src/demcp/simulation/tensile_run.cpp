@@ -27,19 +27,12 @@
 #include "demcp/simulation/frames.hpp"
 #include "demcp/simulation/run_checks.hpp"
 #include "demcp/util/error.hpp"
+#include "demcp/util/output_files.hpp"
+#include "demcp/util/process.hpp"
 
 namespace demcp {
 
 namespace fs = std::filesystem;
-
-fs::path default_output_dir(const std::string& name) {
-  const fs::path base = fs::path("results") / name;
-  if (!fs::exists(base)) return base;
-  for (int k = 2;; ++k) {
-    fs::path candidate = fs::path("results") / (name + "-" + std::to_string(k));
-    if (!fs::exists(candidate)) return candidate;
-  }
-}
 
 namespace {
 
@@ -183,19 +176,21 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   if (st.max_steps <= 0)
     st.max_steps = static_cast<std::int64_t>(
         std::ceil(3.0 * (max_strain * st.rig.grip_gap0 / (2.0 * st.rig.velocity) + 0.5 * ramp) / s.dt));
-  fs::create_directories(opt.out_dir);
-  write_file_atomically(opt.out_dir / "config.yaml", to_yaml(config));
+  RunOptions o = opt;
+  o.out_dir = claim_output_folder(opt.out_dir, "config.yaml", opt.numbered_out_dir);
+  write_file_atomically(o.out_dir / "config.yaml", to_yaml(config));
   if (a.timestep_above_critical)
     std::cerr << "demcp: warning: dynamics.timestep " << s.dt << " s is above the critical time step "
               << st.critical_dt << " s (allowed by dynamics.allow_unstable_timestep); expect a blow-up\n";
   RunChecks checks = make_checks(config, s, st);
-  return run_loop(config, opt, s, st, checks, false);
+  return run_loop(config, o, s, st, checks, false);
 }
 
 RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const fs::path config_path = dir / "config.yaml";
   if (!fs::exists(config_path)) throw InputError("--resume " + dir.string() + ": no config.yaml there; is it a demcp run folder?");
+  remove_stale_temp_files(dir, true);  // left by a killed run
   const Config config = load_config(config_path.string(), {});
   const int keep = static_cast<int>(config.get_int("checkpoint.keep"));
   CheckpointRotation rotation(dir / "checkpoint", static_cast<std::size_t>(keep));
@@ -382,12 +377,14 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   write_json_atomically(opt.out_dir / "summary.json", j);
 
   if (config.get_bool("output.plot")) {
-    std::string cmd = "/usr/bin/python3 '" + (scripts_dir() / "plot_stress_strain.py").string() + "' '" +
-                      opt.out_dir.string() + "' -o '" + (opt.out_dir / "stress_strain.png").string() + "'";
+    // Absolute paths, so that no argument is taken for an option of the script.
+    const fs::path dir = fs::absolute(opt.out_dir);
+    std::vector<std::string> argv = {"/usr/bin/python3",
+                                     fs::absolute(scripts_dir() / "plot_stress_strain.py").string(), dir.string(),
+                                     "-o", (dir / "stress_strain.png").string()};
     const std::string ref = resolve_path(config, "output.reference_curve");
-    if (!ref.empty()) cmd += " --reference '" + ref + "'";
-    cmd += " >/dev/null 2>&1";
-    if (std::system(cmd.c_str()) != 0 && !opt.quiet)
+    if (!ref.empty()) argv.insert(argv.end(), {"--reference", fs::absolute(ref).string()});
+    if (run_program(argv, true) != 0 && !opt.quiet)
       log << "  note: stress_strain.png not written (needs /usr/bin/python3 with matplotlib)\n";
   }
   if (!opt.quiet) {

@@ -14,6 +14,8 @@ namespace demcp {
 
 struct RunOptions {
   std::filesystem::path out_dir;
+  // out_dir is results/<name>: when another run holds it, the run goes to <out_dir>-2, -3, ...
+  bool numbered_out_dir = false;
   bool quiet = false;
   std::int64_t max_steps = 0;  // from the command line; 0 = the config's loading.max_steps
   int threads = 0;             // 0 = all cores
@@ -32,8 +34,8 @@ struct RunOutcome {
 };
 
 // Runs the test, writing config.yaml, stress_strain.csv, vtk/series.pvd, summary.json and
-// stress_strain.png into out_dir (which must exist and be empty). NaN or blow-up throws
-// NumericalError after the outputs already written are closed in a valid state.
+// stress_strain.png into out_dir, which it claims first (claim_output_folder: new or empty). NaN or
+// blow-up throws NumericalError after the outputs already written are closed in a valid state.
 RunOutcome run_tensile_test(const Config& config, const RunOptions& options);
 
 // `demcp run --resume DIR`: continues the run in DIR from its latest checkpoint with the resolved
@@ -45,8 +47,5 @@ RunOutcome resume_tensile_test(const std::filesystem::path& dir, const RunOption
 // The System's elements, bonds, cell, clock and counters as checkpoint data: all of a checkpoint but
 // the run's own state (grips, run checks) that run_tensile_test adds.
 CheckpointData checkpoint_of(const System& s);
-
-// Where a run goes when --out is not given: results/<name>/, or results/<name>-2/, -3/... when taken.
-std::filesystem::path default_output_dir(const std::string& name);
 
 }  // namespace demcp

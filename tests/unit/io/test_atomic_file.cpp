@@ -5,7 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
 #include <stdexcept>
+#include <vector>
+
+#include "demcp/util/error.hpp"
 
 #include "io_test_util.hpp"
 
@@ -97,6 +104,50 @@ TEST(AtomicOutputFile, FailedRenameThrowsNamingThePathAndKeepsOldContent) {
   }
   EXPECT_EQ(read_file(path / "keep.vtu"), "old");
   EXPECT_EQ(list_dir(dir.path()), std::set<std::string>{"vtk"});
+}
+
+TEST(WriteNewFileAtomically, NeverReplacesAnExistingFile) {
+  ScratchDir dir;
+  const auto path = dir / "fit.json";
+  write_new_file_atomically(path, "first");
+  EXPECT_EQ(read_file(path), "first");
+  EXPECT_THROW(write_new_file_atomically(path, "second"), InputError);
+  EXPECT_EQ(read_file(path), "first");
+  EXPECT_EQ(list_dir(dir.path()), std::set<std::string>{"fit.json"});
+}
+
+// The pid of a process that has exited and been reaped: no longer alive.
+pid_t dead_pid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return pid;
+}
+
+TEST(RemoveStaleTempFiles, RemovesThoseOfDeadProcessesOnly) {
+  ScratchDir dir;
+  std::filesystem::create_directories(dir / "checkpoint");
+  const std::string dead = std::to_string(dead_pid()), own = std::to_string(::getpid());
+  const std::string alive = std::to_string(::getppid());
+  for (const std::string& name : std::vector<std::string>{"a.csv.tmp." + dead, "b.json.tmp." + own,
+                                                          "c.json.tmp." + alive, "d.tmp.txt", "e.tmp.", "f.tmp.12x",
+                                                          "checkpoint/g.bin.tmp." + dead})
+    std::ofstream(dir / name) << "x";
+  EXPECT_EQ(remove_stale_temp_files(dir.path(), false), 2u);
+  EXPECT_EQ(list_dir(dir.path()),
+            (std::set<std::string>{"c.json.tmp." + alive, "d.tmp.txt", "e.tmp.", "f.tmp.12x", "checkpoint"}));
+  EXPECT_TRUE(std::filesystem::exists(dir / ("checkpoint/g.bin.tmp." + dead)));
+  EXPECT_EQ(remove_stale_temp_files(dir.path(), true), 1u);
+  EXPECT_TRUE(list_dir(dir / "checkpoint").empty());
+}
+
+TEST(RemoveStaleTempFiles, OfOneOutputLeavesOtherFilesAlone) {
+  ScratchDir dir;
+  const std::string dead = std::to_string(dead_pid());
+  for (const std::string& name : {"out.vtu.tmp." + dead, "other.vtu.tmp." + dead}) std::ofstream(dir / name) << "x";
+  EXPECT_EQ(remove_stale_temp_files_of(dir / "out.vtu"), 1u);
+  EXPECT_EQ(list_dir(dir.path()), std::set<std::string>{"other.vtu.tmp." + dead});
 }
 
 }  // namespace

@@ -1,0 +1,1 @@
+demcp_add_component(util SOURCES process.cpp output_files.cpp)
