@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -199,6 +201,28 @@ Origin origin_of(const std::string& path, const YAML::Mark& mark) {
   return Origin{path, mark.line + 1, mark.column + 1};
 }
 
+// Larger than any config needs (the fully resolved one with its comments is about 12 kB).
+constexpr std::uintmax_t kMaxConfigBytes = 1 << 20;
+
+// "file:line:1" of the document marker that starts the second document of `text`.
+std::string second_document_where(const std::string& path, const std::string& text) {
+  std::istringstream lines(text);
+  std::string line;
+  int number = 0;
+  bool content = false;  // a marker before any content opens the first document
+  while (std::getline(lines, line)) {
+    ++number;
+    const std::string_view t = trim(line);
+    if (t.starts_with("---") && (t.size() == 3 || t[3] == ' ' || t[3] == '\t')) {
+      if (content) return Origin{path, number, 1}.where();
+      content = true;
+    } else if (!t.empty() && t.front() != '#' && !t.starts_with("%")) {
+      content = true;
+    }
+  }
+  return path;
+}
+
 }  // namespace
 
 std::string Origin::where() const {
@@ -300,16 +324,38 @@ class ConfigReader {
 
   // `included_from` is where the `base:` key naming this file was written (empty for the top).
   void read_file(const std::string& path, const Origin& included_from) {
-    std::ifstream in(path);
-    if (!in) {
-      if (included_from.source.empty()) throw InputError(fmt::format("cannot open '{}'", path));
-      fail(included_from, "base", fmt::format("cannot open '{}'", path));
+    const auto refuse = [&](const std::string& what) {
+      if (included_from.source.empty()) throw InputError(fmt::format("cannot open '{}': {}", path, what));
+      fail(included_from, "base",
+           fmt::format("cannot open '{}': {}; allowed: a YAML file relative to this file", path, what));
+    };
+    // Only a regular file of bounded size is read: a folder would read as empty and a device such
+    // as /dev/zero would never end.
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) refuse("no such file");
+    if (std::filesystem::is_directory(status)) refuse("it is a folder, not a file");
+    if (!std::filesystem::is_regular_file(status)) refuse("it is not a regular file (a device or a pipe?)");
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec) refuse("its size cannot be read: " + ec.message());
+    if (size > kMaxConfigBytes) {
+      refuse(fmt::format("it is {} bytes, more than a config file may hold ({} bytes)", size,
+                         kMaxConfigBytes));
     }
+    std::ifstream in(path);
+    if (!in) refuse(std::strerror(errno));
     std::stringstream text;
     text << in.rdbuf();
     YAML::Node root;
     try {
-      root = YAML::Load(text.str());
+      const std::vector<YAML::Node> documents = YAML::LoadAll(text.str());
+      if (documents.size() > 1) {
+        // yaml-cpp gives no position for an empty document, so the marker's line is found here.
+        throw InputError(fmt::format("{}: a second YAML document (after '---'); allowed: one document "
+                                     "per config file (base: combines files)",
+                                     second_document_where(path, text.str())));
+      }
+      if (!documents.empty()) root = documents.front();
     } catch (const YAML::Exception& e) {
       if (e.mark.is_null()) throw InputError(fmt::format("{}: YAML syntax error: {}", path, e.msg));
       throw InputError(fmt::format("{}: YAML syntax error: {}", origin_of(path, e.mark).where(),
@@ -355,6 +401,7 @@ class ConfigReader {
 
   void read_map(const YAML::Node& map, const std::string& prefix, const std::string& path,
                 std::map<std::string, Origin>& seen) {
+    std::map<std::string, int> names;  // of this map, with their lines: YAML keys are unique
     for (auto it = map.begin(); it != map.end(); ++it) {
       const Origin origin = origin_of(path, it->first.Mark());
       if (!it->first.IsScalar()) {
@@ -362,6 +409,12 @@ class ConfigReader {
                                      describe(it->first)));
       }
       const std::string& name = it->first.Scalar();
+      if (const auto [first, added] = names.emplace(name, origin.line); !added) {
+        fail(origin, prefix.empty() ? name : prefix + "." + name,
+             fmt::format("written twice in the same map (first at line {}); allowed: once (merge "
+                         "the two into one)",
+                         first->second));
+      }
       if (prefix.empty() && name == "base") continue;
       const std::string key = prefix.empty() ? name : prefix + "." + name;
       if (const ParamSpec* spec = find_param(key)) {

@@ -63,7 +63,14 @@ std::string config_reference_markdown() {
       "- Ranges: `[a, b]` includes its ends, `(a, b)` excludes them; a list's range applies to "
       "each element.\n"
       "- A key that is unknown, of the wrong type or out of range stops the run with exit code 2 "
-      "and a message naming the file, line, column and key.\n";
+      "and a message naming the file, line, column and key. So does a second YAML document "
+      "(`---`), a key or section written twice in one map, and a config or `base:` that is a "
+      "folder, a device or larger than 1 MiB.\n"
+      "- Sizes are checked before anything is allocated: the memory a run needs is estimated from "
+      "the specimen, the radii, the porosity and the coordination (the bytes of each element and "
+      "bond), and a run that needs more than the machine has available (MemAvailable, the cgroup "
+      "limit, `ulimit -v`) stops with exit code 2 and both figures. A periodic cell must be three "
+      "bonding cutoffs, 6 R_max (1 + g_b/2), wide along each edge.\n";
 
   std::vector<std::string> sections;
   for (const ParamSpec& spec : parameter_table()) {

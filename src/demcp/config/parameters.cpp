@@ -80,11 +80,13 @@ const std::vector<ParamSpec>& parameter_table() {
        .doc = "β̄: weight of the bending and twisting moments in the rim stresses σ and τ "
               "(MODEL.md §3)."},
       {.key = "bonds.tensile_strength", .type = real, .unit = "Pa", .default_value = "1.5e9",
-       .min = 0, .min_exclusive = true,
-       .doc = "σ_c: a bond breaks in tension when its rim stress σ ≥ σ_c."},
+       .min = 0, .max = 1e13, .min_exclusive = true,
+       .doc = "σ_c: a bond breaks in tension when its rim stress σ ≥ σ_c (at most 10 TPa, a hundred "
+              "times any metal's ideal strength; bonds.break_in_tension: false makes bonds unbreakable)."},
       {.key = "bonds.shear_strength", .type = real, .unit = "Pa", .default_value = "1.5e9",
-       .min = 0, .min_exclusive = true,
-       .doc = "Cohesion c: a bond breaks in shear when τ ≥ τ_c = c − σ·tanφ."},
+       .min = 0, .max = 1e13, .min_exclusive = true,
+       .doc = "Cohesion c: a bond breaks in shear when τ ≥ τ_c = c − σ·tanφ (at most 10 TPa, as "
+              "tensile_strength)."},
       {.key = "bonds.friction_angle_deg", .type = real, .unit = "deg", .default_value = "0",
        .min = 0, .max = 89,
        .doc = "Friction angle φ of the shear strength τ_c = c − σ·tanφ."},
@@ -155,8 +157,9 @@ const std::vector<ParamSpec>& parameter_table() {
        .doc = "Shear stiffness: β of the cubic harmonic; the range keeps k̄ ≥ 0 in every "
               "direction."},
 
-      {.key = "grains.count", .type = integer, .default_value = "1", .min = 1,
-       .doc = "Number of grains, Voronoi cells from random seeds; 1 is a single crystal."},
+      {.key = "grains.count", .type = integer, .default_value = "1", .min = 1, .max = 1e7,
+       .doc = "Number of grains, Voronoi cells from random seeds; 1 is a single crystal. At most one "
+              "grain per element (checked at assembly)."},
       {.key = "grains.tess_file", .type = string, .default_value = "",
        .doc = "Neper .tess file with the grain seeds and orientations; empty: random seeds."},
       {.key = "grains.mean_size", .type = real, .unit = "m", .default_value = "0", .min = 0,
@@ -187,19 +190,22 @@ const std::vector<ParamSpec>& parameter_table() {
        .choices = {"none", "self", "neighbour", "next_nearest", "exponential"},
        .doc = "Shear-strength increase τ_c ← τ_c(1 + h) on each reformation (MODEL.md §5): none, "
               "the reformed bond only, also its neighbours, also theirs, or decaying with distance."},
-      {.key = "hardening.self_increment", .type = real, .default_value = "0.016", .min = 0,
-       .doc = "h_self: increase of the reformed bond (self, neighbour and next_nearest schemes)."},
-      {.key = "hardening.neighbour_increment", .type = real, .default_value = "0.002", .min = 0,
+      {.key = "hardening.self_increment", .type = real, .default_value = "0.016", .min = 0, .max = 1,
+       .doc = "h_self: increase of the reformed bond (self, neighbour and next_nearest schemes); at "
+              "most 1, a doubling per reformation, as for every increment: a larger one is no "
+              "hardening law and overflows the strengths within a few hundred reformations."},
+      {.key = "hardening.neighbour_increment", .type = real, .default_value = "0.002", .min = 0, .max = 1,
        .doc = "h₁: increase of every bond sharing an element with the reformed one (neighbour "
               "and next_nearest schemes)."},
       {.key = "hardening.alpha", .type = real, .default_value = "5", .min = 0,
        .min_exclusive = true,
        .doc = "α of the exponential scheme h = h₀·exp(−α·d/d̄); smaller α hardens more bonds."},
-      {.key = "hardening.h0", .type = real, .default_value = "0.016", .min = 0,
+      {.key = "hardening.h0", .type = real, .default_value = "0.016", .min = 0, .max = 1,
        .doc = "h₀ of the exponential scheme: the increase at zero distance."},
       {.key = "hardening.cutoff", .type = real, .default_value = "1e-5", .min = 0,
        .doc = "The exponential scheme skips increases h below this, which bounds its reach."},
       {.key = "hardening.saturation_strength", .type = real, .unit = "Pa", .default_value = "0", .min = 0,
+       .max = 1e13,
        .doc = "τ_sat of a Voce-like saturation, every scheme: each increase becomes "
               "τ_c ← τ_c(1 + h(1 − τ_c/τ_sat)), so shear strengths approach τ_sat and the flow stress "
               "levels off; 0 means none (MODEL.md §5 as written)."},
@@ -287,21 +293,22 @@ const std::vector<ParamSpec>& parameter_table() {
 
       {.key = "checkpoint.every", .type = integer, .default_value = "0", .min = 0,
        .doc = "Time steps between restart files in checkpoint/; 0 writes one only at the end."},
-      {.key = "checkpoint.keep", .type = integer, .default_value = "2", .min = 1,
+      {.key = "checkpoint.keep", .type = integer, .default_value = "2", .min = 1, .max = 1000,
        .doc = "Number of most recent checkpoints kept."},
 
       {.key = "elastic.cell_elements", .type = integer, .default_value = "1200", .min = 8,
        .doc = "Elements in the periodic cell of `demcp elastic` and `demcp fit` (a random packing "
               "whose specimen.size is not set). A polycrystal's K and G need a few hundred elements "
               "per grain to relax as a continuum does."},
-      {.key = "elastic.strain", .type = real, .default_value = "1e-5", .min = 0,
+      {.key = "elastic.strain", .type = real, .default_value = "1e-5", .min = 0, .max = 1e-2,
        .min_exclusive = true,
-       .doc = "Amplitude h of the ±h affine strains of the elastic probe (THEORY.md §4)."},
+       .doc = "Amplitude h of the ±h affine strains of the elastic probe (THEORY.md §4): a small "
+              "strain, at most 1 %; `demcp elastic` warns when the response at ±h is not linear."},
       {.key = "elastic.relax_tolerance", .type = real, .default_value = "1e-8", .min = 0,
        .min_exclusive = true,
        .doc = "The elastic probe relaxes each strain component (static conjugate-gradient solve) until "
               "the unbalanced-force ratio is below this."},
-      {.key = "elastic.max_iterations", .type = integer, .default_value = "20000", .min = 1,
+      {.key = "elastic.max_iterations", .type = integer, .default_value = "20000", .min = 1, .max = 1e9,
        .doc = "Most conjugate-gradient iterations per strain component of the elastic probe."},
   };
   return table;
