@@ -2,6 +2,8 @@
 #include "demcp/packing/packing.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -126,6 +128,55 @@ Packing lattice_packing(LatticeType type, double radius, const std::array<int, 3
   return out;
 }
 
+namespace {
+
+std::string format_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+}  // namespace
+
+std::optional<std::pair<std::size_t, std::size_t>> find_deep_overlap(const std::vector<Vec3>& x,
+                                                                     const std::vector<double>& radius) {
+  // Pairs closer than half their contact distance are closer than the larger radius, so a grid of cells
+  // of edge R_max finds them among the 27 cells around each sphere. The cells are sorted, not
+  // allocated as a dense grid, so far-apart spheres cost nothing.
+  if (x.empty()) return std::nullopt;
+  const double cell = *std::max_element(radius.begin(), radius.end());
+  using Key = std::array<std::int64_t, 3>;
+  const auto key_of = [&](const Vec3& p) {
+    Key k{};
+    for (int d = 0; d < 3; ++d)
+      k[static_cast<std::size_t>(d)] = static_cast<std::int64_t>(std::clamp(std::floor(p[d] / cell), -0x1p60, 0x1p60));
+    return k;
+  };
+  std::vector<std::pair<Key, std::size_t>> sorted(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) sorted[i] = {key_of(x[i]), i};
+  std::sort(sorted.begin(), sorted.end());
+  std::optional<std::pair<std::size_t, std::size_t>> found;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Key k = key_of(x[i]);
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dz = -1; dz <= 1; ++dz) {
+          const Key n{k[0] + dx, k[1] + dy, k[2] + dz};
+          auto it = std::lower_bound(sorted.begin(), sorted.end(), std::pair<Key, std::size_t>{n, 0});
+          for (; it != sorted.end() && it->first == n; ++it) {
+            const std::size_t j = it->second;
+            if (j <= i) continue;
+            const double limit = 0.5 * (radius[i] + radius[j]);
+            if ((x[j] - x[i]).squaredNorm() < limit * limit) {
+              // The pair whose later sphere comes first in the file, then the earlier one.
+              if (!found || j < found->second || (j == found->second && i < found->first)) found = {{i, j}};
+            }
+          }
+        }
+  }
+  return found;
+}
+
 Packing read_packing_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open packing file (key 'packing.file')");
@@ -133,6 +184,7 @@ Packing read_packing_file(const std::string& path) {
   std::string line;
   int line_no = 0;
   int col[4] = {0, 1, 2, 3};
+  std::vector<int> lines;  // the file line of each sphere, for the overlap error
   bool csv = false, header_seen = false;
   auto fail = [&](const std::string& what) {
     throw InputError(path + ":" + std::to_string(line_no) + ": " + what + " (key 'packing.file')");
@@ -181,13 +233,27 @@ Packing read_packing_file(const std::string& path) {
     const int need = *std::max_element(col, col + 4) + 1;
     if (static_cast<int>(values.size()) < need)
       fail("expected " + std::to_string(need) + " numbers (x y z r), found " + std::to_string(values.size()));
+    static constexpr const char* names[4] = {"x", "y", "z", "radius"};
+    for (int c = 0; c < 4; ++c) {
+      const double v = values[static_cast<std::size_t>(col[c])];
+      if (!std::isfinite(v)) fail(std::string(names[c]) + " is '" + format_number(v) + "', not a finite number");
+    }
     const double r = values[static_cast<std::size_t>(col[3])];
-    if (!(r > 0)) fail("radius must be positive, found " + std::to_string(r));
+    if (!(r > 0)) fail("radius must be positive, found " + format_number(r));
     out.x.emplace_back(values[static_cast<std::size_t>(col[0])], values[static_cast<std::size_t>(col[1])],
                        values[static_cast<std::size_t>(col[2])]);
     out.radius.push_back(r);
+    lines.push_back(line_no);
   }
   if (out.x.empty()) throw InputError(path + ": no elements found (key 'packing.file')");
+  if (const auto pair = find_deep_overlap(out.x, out.radius)) {
+    const auto [a, b] = *pair;
+    const double d = (out.x[b] - out.x[a]).norm();
+    throw InputError(path + ":" + std::to_string(lines[b]) + ": the sphere overlaps the one of line " +
+                     std::to_string(lines[a]) + " by more than half their contact distance (centres " +
+                     format_number(d) + " m apart, radii " + format_number(out.radius[a]) + " and " +
+                     format_number(out.radius[b]) + " m): coincident or duplicated spheres (key 'packing.file')");
+  }
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (std::size_t i = 0; i < out.x.size(); ++i) {
     lo = lo.cwiseMin(out.x[i] - Vec3::Constant(out.radius[i]));

@@ -3,6 +3,8 @@
 // packings read from other codes' files. A packing is geometry only; bonding happens later.
 #pragma once
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -34,8 +36,17 @@ Packing lattice_packing(LatticeType type, double radius, const std::array<int, 3
 double lattice_constant(LatticeType type, double radius);
 
 // Reads `x y z r` per line (Yade SpherePack text export; '#' comments) or a CSV whose header names
-// x, y, z and radius (or r). Errors name the file and line (InputError).
+// x, y, z and radius (or r). Errors name the file and line (InputError): a value that is not a finite
+// number, a radius that is not positive, two spheres closer than half their contact distance (both
+// lines).
 Packing read_packing_file(const std::string& path);
+
+// Of the pairs of spheres whose centres are closer than half their contact distance, (R_i + R_j)/2,
+// the one with the smallest later index j, then smallest i; none if there is no such pair. Residual
+// overlaps of a dense packing are a few per cent of the contact distance; one of a half means the
+// same sphere written twice or a broken export. O(N log N) time, O(N) memory.
+std::optional<std::pair<std::size_t, std::size_t>> find_deep_overlap(const std::vector<Vec3>& x,
+                                                                     const std::vector<double>& radius);
 
 // Solid fraction of a packing in its box (overlaps ignored).
 double solid_fraction(const Packing& p);

@@ -53,6 +53,55 @@ TEST(PackingFile, BadFilesNameTheFileAndLine) {
   EXPECT_THROW(read_packing_file(write("nocol.csv", "x,y,z\n1,2,3\n").string()), InputError);
 }
 
+// A value that is not a finite number (strtod reads "nan" and "inf") or a radius that is not positive
+// is an error naming the file and line; such a sphere was dropped silently (outside every specimen).
+TEST(PackingFile, NonFiniteValuesNameTheLine) {
+  const auto message = [](const std::string& name, const std::string& text) {
+    try {
+      read_packing_file(write(name, text).string());
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string nan_x = message("nan.txt", "0 0 0 1e-4\nnan 0 0 1e-4\n");
+  EXPECT_NE(nan_x.find("nan.txt:2:"), std::string::npos) << nan_x;
+  EXPECT_NE(nan_x.find("not a finite number"), std::string::npos) << nan_x;
+  EXPECT_NE(message("inf.csv", "x,y,z,r\n0,0,0,1e-4\n1e-3,0,0,1e-4\n2e-3,0,0,inf\n").find("inf.csv:4:"),
+            std::string::npos);
+  EXPECT_NE(message("nanr.txt", "0 0 0 nan\n").find("nanr.txt:1:"), std::string::npos);
+}
+
+// Two spheres closer than half their contact distance are a duplicate or a broken export: refused with
+// both lines (they ended in exit 3 at step 100, the bond of zero length giving NaN forces).
+TEST(PackingFile, CoincidentOrDeeplyOverlappingSpheresNameBothLines) {
+  const std::string text = "# x y z r\n0 0 0 1e-4\n2e-4 0 0 1e-4\n4e-4 0 0 1e-4\n0 0 0 1e-4\n";
+  try {
+    read_packing_file(write("dup.txt", text).string());
+    FAIL() << "a duplicated sphere was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("dup.txt:5:"), std::string::npos) << m;
+    EXPECT_NE(m.find("line 2"), std::string::npos) << m;
+    EXPECT_NE(m.find("packing.file"), std::string::npos) << m;
+  }
+  // Centres 0.4 contact distances apart: refused; 0.97 (a residual overlap of 3 %): kept.
+  EXPECT_THROW(read_packing_file(write("deep.txt", "0 0 0 1e-4\n0.8e-4 0 0 1e-4\n").string()), InputError);
+  EXPECT_EQ(read_packing_file(write("touch.txt", "0 0 0 1e-4\n1.94e-4 0 0 1e-4\n").string()).x.size(), 2u);
+}
+
+TEST(PackingFile, DeepOverlapSearchFindsTheFirstPairWhateverTheExtent) {
+  // Far-apart spheres (a dense grid over this extent would need 1e600 cells) and unequal radii.
+  const std::vector<Vec3> x{{0, 0, 0}, {1e300, 0, 0}, {5e-3, 0, 0}, {-1e300, 1e300, 0}, {5.4e-3, 0, 0}, {0, 1.5e-3, 0}};
+  const std::vector<double> r{1e-3, 1e-3, 1e-3, 1e-3, 1e-4, 1e-3};
+  const auto pair = find_deep_overlap(x, r);
+  ASSERT_TRUE(pair.has_value());
+  // (2, 4): 0.4e-3 apart, below (1e-3 + 1e-4)/2; (0, 5) at 1.5e-3 is above 1e-3 and is no pair.
+  EXPECT_EQ(pair->first, 2u);
+  EXPECT_EQ(pair->second, 4u);
+  EXPECT_FALSE(find_deep_overlap({{0, 0, 0}, {1.5e-3, 0, 0}}, {1e-3, 1e-3}).has_value());
+}
+
 TEST(Lattice, CountsAndTouchingSpheres) {
   const Packing fcc = lattice_packing(LatticeType::fcc, 0.5, {3, 3, 3});
   EXPECT_EQ(fcc.x.size(), 108u);
