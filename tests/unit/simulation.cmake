@@ -1,2 +1,4 @@
 demcp_add_test(test_run_checks SOURCES ${CMAKE_CURRENT_LIST_DIR}/simulation/test_run_checks.cpp LIBS demcp_simulation)
 demcp_add_test(test_grain_assembly SOURCES ${CMAKE_CURRENT_LIST_DIR}/simulation/test_grain_assembly.cpp LIBS demcp_simulation)
+demcp_add_test(test_resources SOURCES ${CMAKE_CURRENT_LIST_DIR}/simulation/test_resources.cpp LIBS demcp_simulation)
+demcp_add_test(test_probe_nonlinearity SOURCES ${CMAKE_CURRENT_LIST_DIR}/simulation/test_probe_nonlinearity.cpp LIBS demcp_simulation)

@@ -15,6 +15,7 @@
 #include "demcp/loading/elastic_probe.hpp"
 #include "demcp/neighbor/pair_search.hpp"
 #include "demcp/packing/packing.hpp"
+#include "demcp/simulation/resources.hpp"
 #include "demcp/util/error.hpp"
 
 namespace demcp {
@@ -60,6 +61,41 @@ void sort_spatially(Packing& p) {
     sorted.radius.push_back(p.radius[k]);
   }
   p = std::move(sorted);
+}
+
+// A path key names a regular file when it is set: a folder or a device (/dev/zero) reads as nothing
+// or never ends.
+void require_regular_file(const Config& c, const std::string& key) {
+  const std::string path = resolve_path(c, key);
+  if (path.empty()) return;
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) return;  // the reader names a missing file itself
+  c.require(!std::filesystem::is_directory(status), key, fmt::format("'{}' is a folder; allowed: a file", path));
+  c.require(std::filesystem::is_regular_file(status), key,
+            fmt::format("'{}' is not a regular file (a device or a pipe?); allowed: a file", path));
+}
+
+// The pair searches need a periodic cell at least three cutoffs wide along each edge.
+void require_periodic_cell_size(const Config& c, const std::string& type) {
+  const double min_edge = min_periodic_edge(c);
+  const std::string why = fmt::format(
+      "the pair search needs each edge of the periodic cell >= {:g} m, three bonding cutoffs 2 R_max (1 + g_b/2) "
+      "with packing.radius_max {:g} m and bonds.gap_tolerance {:g}",
+      min_edge, c.get_real("packing.radius_max"), c.get_real("bonds.gap_tolerance"));
+  if (type == "random") {
+    const auto& size = c.get_real_list("specimen.size");
+    const double shortest = *std::min_element(size.begin(), size.end());
+    c.require(shortest >= min_edge, "specimen.size",
+              fmt::format("an edge of {:g} m is too short: {}", shortest, why));
+  } else if (type != "file") {
+    const auto& cells = c.get_real_list("packing.lattice_cells");
+    const double a = lattice_constant(lattice_type(type), c.get_real("packing.radius_max"));
+    const double shortest = std::round(*std::min_element(cells.begin(), cells.end())) * a;
+    c.require(shortest >= min_edge, "packing.lattice_cells",
+              fmt::format("{} cells of {:g} m make an edge of {:g} m, too short: {}; allowed: at least {:g} cells",
+                          std::lround(shortest / a), a, shortest, why, std::ceil(min_edge / a)));
+  }
 }
 
 }  // namespace
@@ -190,6 +226,12 @@ Assembly build_assembly(const Config& c) {
   c.require(r_max >= r_min, "packing.radius_max", "must be >= packing.radius_min");
   const auto seed = static_cast<std::uint64_t>(c.get_int("seed"));
   const bool periodic = a.geometry.shape == SpecimenShape::periodic;
+  for (const char* key : {"packing.file", "grains.tess_file", "grains.orientation_file"}) require_regular_file(c, key);
+  if (periodic) require_periodic_cell_size(c, type);
+  const std::string size_keys = type == "random" ? "keys 'specimen.*' with 'packing.radius_min' and 'packing.radius_max'"
+                                : type == "file" ? "key 'packing.file'"
+                                                 : "keys 'specimen.*' or 'packing.lattice_cells' with 'packing.radius_max'";
+  if (type != "file") require_memory(estimate_memory(c, a.geometry), available_memory_bytes(), size_keys);
 
   Packing packing;
   if (type == "random") {
@@ -204,6 +246,8 @@ Assembly build_assembly(const Config& c) {
     c.require(!c.get_string("packing.file").empty(), "packing.file", "must name a file when packing.type is file");
     c.require(!periodic, "specimen.shape", "a packing read from a file is not periodic; use box, cylinder or dogbone");
     packing = read_packing_file(resolve_path(c, "packing.file"));
+    require_memory(estimate_memory(c, a.geometry, static_cast<double>(packing.x.size())), available_memory_bytes(),
+                   size_keys);
   } else {
     const auto& cells = c.get_real_list("packing.lattice_cells");
     const LatticeType lt = lattice_type(type);
@@ -247,15 +291,21 @@ Assembly build_assembly(const Config& c) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-    int count = static_cast<int>(c.get_int("grains.count"));
+    const auto elements = static_cast<double>(e.size());
+    double count = static_cast<double>(c.get_int("grains.count"));
+    c.require(count <= elements, "grains.count",
+              fmt::format("{:g} grains for {:g} elements; allowed: at most one grain per element", count, elements));
     if (const double size = c.get_real("grains.mean_size"); size > 0) {
       if (c.is_set_by_user("grains.count"))
         throw InputError("keys 'grains.count' and 'grains.mean_size': give one of them, not both");
       // Seeds are uniform in the bounding box, so a grain's mean volume is the box's over the count.
       const double grain_volume = M_PI / 6.0 * size * size * size;
-      count = static_cast<int>(std::max(1.0, std::round((hi - lo).prod() / grain_volume)));
+      count = std::max(1.0, std::round((hi - lo).prod() / grain_volume));
+      c.require(count <= elements, "grains.mean_size",
+                fmt::format("{:g} m makes {:g} grains for {:g} elements; allowed: at most one grain per element",
+                            size, count, elements));
     }
-    seeds = count > 1 ? random_grain_seeds(count, lo, hi, seed) : std::vector<Vec3>{Vec3::Zero()};
+    seeds = count > 1 ? random_grain_seeds(static_cast<int>(count), lo, hi, seed) : std::vector<Vec3>{Vec3::Zero()};
     const std::string how = c.get_string("grains.orientation");
     if (how == "file") {
       const std::string file = resolve_path(c, "grains.orientation_file");

@@ -16,6 +16,7 @@
 #include "demcp/packing/packing.hpp"
 #include "demcp/packing/specimen.hpp"
 #include "demcp/simulation/assembly.hpp"
+#include "demcp/simulation/resources.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -46,6 +47,10 @@ BenchProblem make_bench_problem(std::size_t elements, std::uint64_t seed, bool m
   const double a = kRadiusMin, b = kRadiusMax;
   const double mean_volume = 4.0 / 3.0 * M_PI * (std::pow(b, 4) - std::pow(a, 4)) / (4.0 * (b - a));
   const double edge = std::cbrt(static_cast<double>(elements) * mean_volume / (1.0 - kPorosity));
+  const double packed = static_cast<double>(elements) * std::pow(1.0 + 2.0 * b / edge, 3);
+  require_memory(estimate_memory(packed, static_cast<double>(elements), bonds_per_element("random", BondModel{}.gap_tolerance),
+                                 manybody, false),
+                 available_memory_bytes(), "--elements");
   RandomPackingParams pp;
   pp.box = Vec3::Constant(edge + 2.0 * b);
   pp.radius_min = a;
