@@ -78,7 +78,7 @@ struct TargetArgs {
   double C11 = 0, C12 = 0, C44 = 0;  // GPa
   std::optional<CubicTarget> target() const {
     if (!material.empty()) return material_constants(material);
-    if (C11 > 0) return CubicTarget{C11 * 1e9, C12 * 1e9, C44 * 1e9};
+    if (C11 != 0 || C12 != 0 || C44 != 0) return CubicTarget{C11 * 1e9, C12 * 1e9, C44 * 1e9};
     return std::nullopt;
   }
 };
@@ -194,6 +194,11 @@ int main(int argc, char** argv) {
                                              "relaxed stiffness (check with --check-stability)"
                                            : ": raise elastic.max_iterations")
                   << "\n";
+      if (r.nonlinearity > kProbeNonlinearity)
+        std::cerr << "demcp: warning: the probe's response is not linear: at elastic.strain "
+                  << c.get_real("elastic.strain") << " its second-order part is " << r.nonlinearity
+                  << " of the first-order part, so C is a secant over the strain, not the elastic stiffness (lower "
+                     "elastic.strain)\n";
       if (const auto t = elastic_target.target())
         std::cout << "target C11 " << t->C11 / 1e9 << ", C12 " << t->C12 / 1e9 << ", C44 " << t->C44 / 1e9 << " GPa\n";
       return 0;
@@ -201,6 +206,7 @@ int main(int argc, char** argv) {
     if (*fit) {
       const auto t = fit_target.target();
       if (!t) throw InputError("fit: give --material ID or --C11, --C12 and --C44 (GPa)");
+      require_valid_target(*t);  // before the output folder is made
       const fs::path out = command_output_dir(fit_args, "fit");
       const FitResult r = fit_model == "manybody" ? fit_manybody_model(*t, load(fit_args)) : fit_pair_model(*t, load(fit_args));
       write_file_atomically(out / "fit.json", fit_json(r));
@@ -247,6 +253,10 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const InputError& e) {
+    std::cerr << "demcp: error: " << e.what() << "\n";
+    return static_cast<int>(ExitCode::bad_input);
+  } catch (const fs::filesystem_error& e) {
+    // A folder or file the user named that cannot be made or read (not a folder, no space, read-only).
     std::cerr << "demcp: error: " << e.what() << "\n";
     return static_cast<int>(ExitCode::bad_input);
   } catch (const NumericalError& e) {

@@ -10,12 +10,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "demcp/util/error.hpp"
+
 namespace demcp {
 namespace {
 
+// A write that fails is the disk's or the folder's (full, read-only, over a quota or a file-size
+// limit), not the program's: bad input, with the system's reason.
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what, int err) {
-  throw std::runtime_error("cannot write '" + path.string() + "': " + what +
-                           (err != 0 ? std::string(": ") + std::strerror(err) : std::string()));
+  throw InputError("cannot write '" + path.string() + "': " + what +
+                   (err != 0 ? std::string(": ") + std::strerror(err) : std::string()));
 }
 
 // fsync by name: std::ofstream does not expose its descriptor, and fsync on a read-only descriptor
@@ -102,8 +106,11 @@ void AtomicOutputFile::commit() {
   const bool ok = static_cast<bool>(out_);
   out_.close();
   if (!ok || out_.fail()) {
+    // A stream stops writing at its first failed write(2), and nothing after it sets errno, so errno
+    // still holds that write's reason (ENOSPC, EFBIG, EDQUOT, EIO).
+    const int err = errno;
     ::unlink(temp_.c_str());
-    fail(path_, "write to '" + temp_.string() + "' failed", 0);
+    fail(path_, "write to '" + temp_.string() + "' failed", err);
   }
   try {
     fsync_path(temp_, path_);

@@ -13,12 +13,15 @@
 #include <stdexcept>
 
 #include "demcp/io/atomic_file.hpp"
+#include "demcp/util/error.hpp"
 
 namespace demcp {
 namespace {
 
+// A CSV that cannot be written or read back on resume is the disk's or the run folder's fault (full,
+// read-only, edited or truncated), not the program's: bad input.
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
-  throw std::runtime_error("CSV '" + path.string() + "': " + what);
+  throw InputError("CSV '" + path.string() + "': " + what);
 }
 
 std::string join_header(const std::vector<std::string>& columns) {
@@ -34,7 +37,7 @@ std::string join_header(const std::vector<std::string>& columns) {
 
 std::string read_all(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open for reading");
+  if (!in) fail(path, std::string("cannot open for reading: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
@@ -91,7 +94,8 @@ void CsvWriter::truncate_after_step(std::int64_t step) {
   const std::string header = join_header(columns_);
   std::ifstream in(path_, std::ios::binary);
   std::string first;
-  if (!in || !std::getline(in, first)) fail(path_, "cannot read its header");
+  if (!in) fail(path_, std::string("cannot open it to continue the run: ") + std::strerror(errno));
+  if (!std::getline(in, first)) fail(path_, "it is empty: no header to continue the run from");
   if (first + '\n' != header)
     fail(path_, "header '" + first + "' differs from the columns of this run '" + header.substr(0, header.size() - 1) +
                     "'");
@@ -137,18 +141,35 @@ void truncate_csv_after_step(const std::filesystem::path& path, std::int64_t ste
   while (field(header, step_column, name) && name != "step") ++step_column;
   if (name != "step") fail(path, "no 'step' column in header '" + header + "'");
 
+  std::size_t columns = 1;
+  for (const char c : header) columns += c == ',' ? 1 : 0;
   std::string kept = text.substr(0, header_end + 1);
   std::size_t line_begin = header_end + 1;
+  int line_no = 1;
   for (std::size_t line_end = text.find('\n', line_begin); line_end != std::string::npos;
        line_begin = line_end + 1, line_end = text.find('\n', line_begin)) {
+    ++line_no;
     const std::string line = text.substr(line_begin, line_end - line_begin);
+    const auto bad_row = [&](const std::string& what) {
+      fail(path, "line " + std::to_string(line_no) + ": " + what + ": '" + line.substr(0, 200) + "'");
+    };
     std::string value;
     char* end = nullptr;
     const double row_step = field(line, step_column, value) ? std::strtod(value.c_str(), &end) : 0.0;
-    if (end == nullptr || end == value.c_str() || *end != '\0')
-      fail(path, "row without a numeric step: '" + line + "'");
-    if (row_step <= static_cast<double>(step)) kept += line + '\n';
+    if (end == nullptr || end == value.c_str() || *end != '\0') bad_row("row without a numeric step");
+    if (row_step > static_cast<double>(step)) continue;
+    // A kept row is read back as the curve so far: every field must be a number.
+    for (std::size_t k = 0; k < columns; ++k) {
+      if (!field(line, k, value)) bad_row("row of fewer fields than the header's " + std::to_string(columns));
+      end = nullptr;
+      std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0') bad_row("field " + std::to_string(k + 1) + " '" + value + "' is not a number");
+    }
+    if (field(line, columns, value)) bad_row("row of more fields than the header's " + std::to_string(columns));
+    kept += line + '\n';
   }
+  // A last line without its line break was cut by the end of the run that wrote it; it is after the
+  // checkpoint's step, so it goes.
   write_file_atomically(path, kept);
 }
 

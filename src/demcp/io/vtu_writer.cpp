@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "demcp/io/atomic_file.hpp"
+#include "demcp/util/error.hpp"
 
 namespace demcp {
 namespace {
@@ -203,10 +204,10 @@ namespace {
 std::string attribute(const std::string& tag, const std::string& name, const std::filesystem::path& path) {
   const std::string key = " " + name + "=\"";
   const std::size_t begin = tag.find(key);
-  if (begin == std::string::npos) throw std::runtime_error("'" + path.string() + "': DataSet without " + name);
+  if (begin == std::string::npos) throw InputError("'" + path.string() + "': DataSet without " + name);
   const std::size_t value = begin + key.size();
   const std::size_t end = tag.find('"', value);
-  if (end == std::string::npos) throw std::runtime_error("'" + path.string() + "': unterminated " + name);
+  if (end == std::string::npos) throw InputError("'" + path.string() + "': unterminated " + name);
   return tag.substr(value, end - value);
 }
 
@@ -223,7 +224,7 @@ PvdEntry parse_entry(const std::string& tag, const std::filesystem::path& path) 
   const char* digits_end = e.file.data() + e.file.size() - suffix.size();
   const auto [sp, sec] = named ? std::from_chars(digits, digits_end, e.step) : std::from_chars_result{};
   if (tec != std::errc() || tp != time.data() + time.size() || !named || sec != std::errc() || sp != digits_end)
-    throw std::runtime_error("'" + path.string() + "': not a frame entry of this writer: " + tag);
+    throw InputError("'" + path.string() + "': not a frame entry of this writer: " + tag);
   return e;
 }
 
@@ -236,11 +237,11 @@ PvdSeries PvdSeries::reopen(std::filesystem::path pvd_path, std::int64_t keep_up
   text << in.rdbuf();
   const std::string s = text.str();
   if (s.find("<VTKFile type=\"Collection\"") == std::string::npos || s.find("</VTKFile>") == std::string::npos)
-    throw std::runtime_error("'" + pvd_path.string() + "' is not a complete .pvd collection");
+    throw InputError("'" + pvd_path.string() + "' is not a complete .pvd collection");
   std::vector<PvdEntry> kept;
   for (std::size_t at = s.find("<DataSet "); at != std::string::npos; at = s.find("<DataSet ", at + 1)) {
     const std::size_t end = s.find("/>", at);
-    if (end == std::string::npos) throw std::runtime_error("'" + pvd_path.string() + "': unterminated DataSet");
+    if (end == std::string::npos) throw InputError("'" + pvd_path.string() + "': unterminated DataSet");
     PvdEntry e = parse_entry(s.substr(at, end - at), pvd_path);
     if (e.step <= keep_up_to_step) kept.push_back(std::move(e));
   }
