@@ -5,3 +5,6 @@ add_dependencies(test_cli demcp)
 # demcp fields and the plotting scripts (plot_cross_section.py, plot_paper_figures.py) on a small run.
 demcp_add_test(test_fields SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_fields.cpp LIBS demcp_io LABEL cli)
 add_dependencies(test_fields demcp)
+# Input at fault (sizes, devices, unwritable output, damaged run folders, values outside physics): exit 2.
+demcp_add_test(test_input_faults SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_input_faults.cpp LABEL cli)
+add_dependencies(test_input_faults demcp)

@@ -20,6 +20,7 @@
 #include "demcp/io/json_summary.hpp"
 #include "demcp/manybody/voigt.hpp"
 #include "demcp/simulation/assembly.hpp"
+#include "demcp/simulation/resources.hpp"
 #include "demcp/util/error.hpp"
 
 namespace demcp {
@@ -30,6 +31,11 @@ Config probe_config(const Config& config) {
   Config c = config;
   const Origin origin{"elastic probe", 0, 0};
   if (c.get_string("specimen.shape") != "periodic") c.set("specimen.shape", "periodic", origin);
+  // The probe shears the periodic cell, and the contact search works on orthorhombic cells only (it
+  // threw inside the probe's parallel loop, which ended the process).
+  c.require(!c.get_bool("contact.enabled"), "contact.enabled",
+            "the elastic probe shears the periodic cell and the contact search needs an orthorhombic one; allowed: "
+            "false for demcp elastic, fit and map");
   if (!c.is_set_by_user("specimen.size") && c.get_string("packing.type") == "random") {
     // Cell edge L with N elements: N <r^3> 4/3 pi = (1 - porosity) L^3, radii uniform in [r0, r1].
     const double r0 = c.get_real("packing.radius_min"), r1 = c.get_real("packing.radius_max");
@@ -37,7 +43,13 @@ Config probe_config(const Config& config) {
     const double solid = 1.0 - c.get_real("packing.porosity");
     const auto elements = static_cast<double>(c.get_int("elastic.cell_elements"));
     const double edge = std::cbrt(elements * 4.0 / 3.0 * M_PI * mean_r3 / solid);
+    const double min_edge = min_periodic_edge(c);
+    c.require(edge >= min_edge, "elastic.cell_elements",
+              fmt::format("{} elements make a cell of edge {:g} m, narrower than the pair search needs ({:g} m, three "
+                          "bonding cutoffs at packing.radius_max {:g} m); allowed: at least {:.0f} elements",
+                          elements, edge, min_edge, r1, std::ceil(elements * std::pow(min_edge / edge, 3))));
     c.set("specimen.size", fmt::format("[{0:.17g}, {0:.17g}, {0:.17g}]", edge), origin);
+    require_memory(estimate_memory(c, geometry_from_config(c)), available_memory_bytes(), "key 'elastic.cell_elements'");
   }
   return c;
 }
@@ -48,6 +60,29 @@ ProbeSettings probe_settings(const Config& config) {
   p.relax_tolerance = config.get_real("elastic.relax_tolerance");
   p.max_iterations = static_cast<int>(config.get_int("elastic.max_iterations"));
   return p;
+}
+
+double affine_nonlinearity(const System& reference, double h) {
+  System rest = reference;
+  rest.model.bond.rules.break_in_tension = rest.model.bond.rules.break_in_shear = false;
+  rest.model.bond.rewiring = false;
+  const auto stress = [&](int J, double strain) {
+    System s = rest;
+    const Mat3 F = Mat3::Identity() + voigt_strain(J, strain);
+    for (Vec3& p : s.elements.x) p = F * p;
+    s.cell.H = F * s.cell.H;
+    evaluate_forces(s, false);
+    const Mat3 sigma = love_weber_stress(s);
+    return Vec6((Vec6() << sigma(0, 0), sigma(1, 1), sigma(2, 2), sigma(1, 2), sigma(0, 2), sigma(0, 1)).finished());
+  };
+  const Vec6 at_rest = stress(0, 0.0);
+  double even = 0, odd = 0;
+  for (int J = 0; J < 6; ++J) {
+    const Vec6 plus = stress(J, h), minus = stress(J, -h);
+    even = std::max(even, (plus + minus - 2 * at_rest).cwiseAbs().maxCoeff());
+    odd = std::max(odd, (plus - minus).cwiseAbs().maxCoeff());
+  }
+  return odd > 0 ? even / odd : 0.0;
 }
 
 ElasticReport measure_elastic(const System& reference, const ProbeSettings& settings) {
@@ -70,6 +105,7 @@ ElasticReport measure_elastic(const System& reference, const ProbeSettings& sett
       Eigen::SelfAdjointEigenSolver<Mat6>(mandel_form(m.C), Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
   r.elements = reference.elements.size();
   r.bonds = reference.bonds.size();
+  r.nonlinearity = affine_nonlinearity(reference, settings.strain);
   return r;
 }
 
@@ -123,6 +159,7 @@ std::string stiffness_json(const ElasticReport& r) {
       {"relaxed", r.relaxed},
       {"negative_curvature", r.negative_curvature},
       {"born_min_eigenvalue_Pa", r.born_min_eigenvalue},
+      {"probe_nonlinearity", r.nonlinearity},
       {"stability", stability_json(r.stability)},
       {"stable", stable(r)},
       {"elements", r.elements},
@@ -519,11 +556,27 @@ Config fit_cell_config(const Config& base) {
   return c;
 }
 
+void require_valid_target(const CubicTarget& t) {
+  const std::string target =
+      fmt::format("fit target C11 = {:g} GPa, C12 = {:g} GPa, C44 = {:g} GPa", t.C11 * 1e-9, t.C12 * 1e-9, t.C44 * 1e-9);
+  if (!std::isfinite(t.C11) || !std::isfinite(t.C12) || !std::isfinite(t.C44))
+    throw InputError(target + ": a constant is not a finite number");
+  // Diamond, the stiffest crystal, has C11 = 1 080 GPa; a metal's constants are tens to hundreds of GPa.
+  constexpr double lowest = 1e6, highest = 1e13;  // Pa
+  const bool in_range = std::abs(t.C11) <= highest && std::abs(t.C12) <= highest && std::abs(t.C44) <= highest &&
+                        std::abs(t.C11) >= lowest && std::abs(t.C44) >= lowest;
+  // Born stability of a cubic crystal: its three eigen-moduli C11 - C12, C11 + 2 C12 and C44 positive.
+  if (!(t.C11 - t.C12 > 0 && t.C11 + 2 * t.C12 > 0 && t.C44 > 0))
+    throw InputError(fmt::format("{}: not a stable cubic crystal (Born: C11 - C12 > 0, C11 + 2 C12 > 0, C44 > 0; here "
+                                 "C11 - C12 = {:g}, C11 + 2 C12 = {:g}, C44 = {:g} GPa)",
+                                 target, (t.C11 - t.C12) * 1e-9, (t.C11 + 2 * t.C12) * 1e-9, t.C44 * 1e-9));
+  if (!in_range)
+    throw InputError(target + ": outside the constants of any crystal; allowed: |C11|, |C44| in [0.001, 10000] GPa "
+                              "and |C12| <= 10000 GPa");
+}
+
 FitResult fit_pair_model(const CubicTarget& target, const Config& base, const FitOptions& options) {
-  if (!(target.C11 > 0 && target.C44 > 0 && target.C11 > std::abs(target.C12)))
-    throw InputError(fmt::format("fit target C11 = {} GPa, C12 = {} GPa, C44 = {} GPa is not a stable cubic crystal "
-                                 "(needs C11 > |C12|, C44 > 0)",
-                                 target.C11 * 1e-9, target.C12 * 1e-9, target.C44 * 1e-9));
+  require_valid_target(target);
   const Config c = fit_cell_config(base);
   const double safety = c.get_real("dynamics.safety_factor");
   const ProbeSettings settings = probe_settings(c);

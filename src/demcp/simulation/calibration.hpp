@@ -34,6 +34,7 @@ struct ElasticReport {
                  // or an unstable mode: C is the relaxed stiffness
   bool negative_curvature;  // a relaxation met an unstable mode: the cell is not stable
   double born_min_eigenvalue;  // smallest eigenvalue of C_sample's Mandel form (Pa): > 0 is Born-stable
+  double nonlinearity;  // affine_nonlinearity at the probe's strain: above kProbeNonlinearity, C is a secant
   std::optional<StabilityReport> stability;  // the Hessian check of the cell, when asked for
   std::size_t elements, bonds;
 };
@@ -48,6 +49,16 @@ ProbeSettings probe_settings(const Config& config);
 
 // C of a periodic system at rest by the probe; `reference` is not changed.
 ElasticReport measure_elastic(const System& reference, const ProbeSettings& settings);
+
+// How far the affine response at ±h is from linear: the largest |σ(+h) + σ(−h) − 2σ(0)| over the six
+// strain components, relative to the largest |σ(+h) − σ(−h)| (Voigt stresses of the cell strained
+// affinely by ±h, bond failure off as in the probe). A smooth response gives O(h); a contact that
+// opens, or a strain so large that the geometry changes, gives order 1.
+double affine_nonlinearity(const System& reference, double h);
+
+// `demcp elastic` warns above this: the response is then not linear over ±h (a random packing of the
+// default bonds gives 0.235 h, so from h ≈ 4e-3 on; metals yield at strains of about 1e-3).
+inline constexpr double kProbeNonlinearity = 1e-3;
 
 // build_assembly(probe_config(config)) and measure_elastic with the elastic.* settings; with
 // check_stability, also the stability check of the cell at rest (`demcp elastic --check-stability`).
@@ -91,6 +102,11 @@ std::vector<MaterialEntry> material_table();
 
 // The constants of one id of that table; an unknown id is an InputError listing the valid ids.
 CubicTarget material_constants(const std::string& id);
+
+// A target the fits accept, checked in this order: finite; Born-stable (C11 - C12 > 0, C11 + 2 C12 > 0,
+// C44 > 0, else "not a stable cubic crystal"); of a crystal's magnitude (|C11|, |C44| from 1 MPa to 10 TPa,
+// |C12| up to 10 TPa). Otherwise an InputError naming the three constants.
+void require_valid_target(const CubicTarget& target);
 
 // ---- Fitting the pair model -------------------------------------------------------------------
 

@@ -47,14 +47,6 @@ ManyBodyModel local_strain_term(const Modes& delta) {
   return m;
 }
 
-// Born stability of the cubic target: every cubic mode positive.
-void require_stable_target(const CubicTarget& t) {
-  if (!(t.C11 > 0 && t.C44 > 0 && t.C11 > std::abs(t.C12) && t.C11 + 2 * t.C12 > 0))
-    throw InputError(fmt::format("fit target C11 = {} GPa, C12 = {} GPa, C44 = {} GPa is not a stable cubic crystal "
-                                 "(needs C11 > |C12|, C11 + 2 C12 > 0, C44 > 0)",
-                                 t.C11 * 1e-9, t.C12 * 1e-9, t.C44 * 1e-9));
-}
-
 }  // namespace
 
 ManyBodyFitCell manybody_fit_cell(const Config& base) {
@@ -67,12 +59,12 @@ ManyBodyFitCell manybody_fit_cell(const Config& base) {
 }
 
 FitResult fit_manybody_model(const CubicTarget& target, const Config& base, const FitOptions& options) {
-  require_stable_target(target);  // before the cell's probe, so a bad target is refused at once
+  require_valid_target(target);  // before the cell's probe, so a bad target is refused at once
   return fit_manybody_model(target, manybody_fit_cell(base), options);
 }
 
 FitResult fit_manybody_model(const CubicTarget& target, const ManyBodyFitCell& cell, const FitOptions& options) {
-  require_stable_target(target);
+  require_valid_target(target);
   const double safety = cell.safety;
   const ProbeSettings& settings = cell.settings;
   // The pair part's modulus scaled (C is proportional to it, exactly) to carry kPairShare of the
