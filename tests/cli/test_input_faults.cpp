@@ -86,6 +86,12 @@ TEST(InputFaults, DevicesAndFoldersWhereAFileIsExpected) {
   r = run("run " + kSmall + "--set packing.type=file --set packing.file=/dev/zero --out " + (d / "c").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(has(r, "'packing.file'") && has(r, "not a regular file")) << r.output;
+  r = run("run " + kSmall + "--set output.reference_curve=/dev/zero --out " + (d / "d").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(has(r, "'output.reference_curve'")) << r.output;
+  r = run("fields /dev/zero /dev/zero --out " + (d / "f.vtu").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(has(r, "not a regular file")) << r.output;
   r = run("run " + write(d, "two.yaml", "name: a\n---\nname: b\n").string() + " --out " + (d / "e").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(has(r, "two.yaml:2:1")) << r.output;

@@ -79,6 +79,10 @@ std::vector<T> copy_values(const char* bytes, std::uint64_t count) {
 VtuData read_vtu(const std::filesystem::path& path) {
   Reader r(path);
   {
+    // A device (/dev/zero) would be read for ever; a folder opens but reads nothing.
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+      r.fail("not a regular file (a folder, a device or a pipe)");
     std::ifstream in(path, std::ios::binary);
     if (!in) r.fail("cannot open the file");
     std::ostringstream s;

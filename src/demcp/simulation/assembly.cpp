@@ -226,7 +226,8 @@ Assembly build_assembly(const Config& c) {
   c.require(r_max >= r_min, "packing.radius_max", "must be >= packing.radius_min");
   const auto seed = static_cast<std::uint64_t>(c.get_int("seed"));
   const bool periodic = a.geometry.shape == SpecimenShape::periodic;
-  for (const char* key : {"packing.file", "grains.tess_file", "grains.orientation_file"}) require_regular_file(c, key);
+  for (const char* key : {"packing.file", "grains.tess_file", "grains.orientation_file", "output.reference_curve"})
+    require_regular_file(c, key);
   if (periodic) require_periodic_cell_size(c, type);
   const std::string size_keys = type == "random" ? "keys 'specimen.*' with 'packing.radius_min' and 'packing.radius_max'"
                                 : type == "file" ? "key 'packing.file'"
