@@ -19,10 +19,11 @@ namespace {
 
 using demcp::test::Result;
 
-// Every run is bounded: a case that hangs or allocates for ever on the old code fails instead.
+// Every run is bounded in time: a case that hung (reading /dev/zero) fails instead. (No ulimit -v:
+// the sanitizer builds reserve terabytes of address space.)
 Result run(const std::string& args) {
   const char* exe = std::getenv("DEMCP_BINARY") ? std::getenv("DEMCP_BINARY") : DEMCP_TEST_BINARY;
-  return demcp::test::run_shell("ulimit -v 16000000; timeout 60 " + std::string(exe) + " " + args);
+  return demcp::test::run_shell("timeout 60 " + std::string(exe) + " " + args);
 }
 
 fs::path scratch(const std::string& name) {
