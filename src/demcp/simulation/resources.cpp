@@ -25,7 +25,7 @@ constexpr std::size_t item(const std::vector<T>&) {
 }
 
 // A value of /proc/self/status or /proc/meminfo ("Key:   123 kB"), in bytes.
-std::optional<double> kib_field(const char* file, const std::string& key) {
+std::optional<double> kib_field(const std::string& file, const std::string& key) {
   std::ifstream in(file);
   std::string line;
   while (std::getline(in, line)) {
@@ -37,7 +37,17 @@ std::optional<double> kib_field(const char* file, const std::string& key) {
   return std::nullopt;
 }
 
-std::optional<double> number_in(const char* file) {
+// A value of a "key value" file such as the cgroup's memory.stat (bytes).
+std::optional<double> stat_field(const std::string& file, const std::string& key) {
+  std::ifstream in(file);
+  std::string name;
+  double value = 0;
+  while (in >> name >> value)
+    if (name == key) return value;
+  return std::nullopt;
+}
+
+std::optional<double> number_in(const std::string& file) {
   std::ifstream in(file);
   std::string text;
   if (!(in >> text) || text == "max") return std::nullopt;
@@ -166,17 +176,19 @@ MemoryEstimate estimate_memory(double packing_elements, double elements, double 
   return m;
 }
 
-std::optional<double> available_memory_bytes() {
-  std::optional<double> least = kib_field("/proc/meminfo", "MemAvailable");
+std::optional<double> available_memory_bytes(const std::string& root) {
+  std::optional<double> least = kib_field(root + "/proc/meminfo", "MemAvailable");
   const auto consider = [&](std::optional<double> v) {
     if (v && (!least || *v < *least)) least = std::max(0.0, *v);
   };
-  if (const auto limit = number_in("/sys/fs/cgroup/memory.max")) {
-    consider(*limit - number_in("/sys/fs/cgroup/memory.current").value_or(0.0));
+  if (const auto limit = number_in(root + "/sys/fs/cgroup/memory.max")) {
+    // What the cgroup holds less its page cache, which the kernel reclaims before it kills.
+    consider(*limit - stat_field(root + "/sys/fs/cgroup/memory.stat", "anon")
+                          .value_or(number_in(root + "/sys/fs/cgroup/memory.current").value_or(0.0)));
   }
   rlimit as{};
   if (::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY) {
-    consider(static_cast<double>(as.rlim_cur) - kib_field("/proc/self/status", "VmSize").value_or(0.0));
+    consider(static_cast<double>(as.rlim_cur) - kib_field(root + "/proc/self/status", "VmSize").value_or(0.0));
   }
   return least;
 }

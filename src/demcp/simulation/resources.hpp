@@ -42,8 +42,9 @@ MemoryEstimate estimate_memory(double packing_elements, double elements, double 
                                bool rewiring);
 
 // What this process may still allocate: the least of MemAvailable (/proc/meminfo), the cgroup's
-// memory.max less its memory.current, and RLIMIT_AS less the process's VmSize; none if none is known.
-std::optional<double> available_memory_bytes();
+// memory.max less its anonymous memory (memory.stat; page cache is reclaimed), and RLIMIT_AS less the
+// process's VmSize; none if none is known. `root` prefixes those paths (a test's fake /proc and /sys).
+std::optional<double> available_memory_bytes(const std::string& root = "");
 
 // Throws InputError when `estimate` exceeds `available`, naming both (GiB) and the keys that set the
 // size; `what` says which keys (e.g. "specimen.size with packing.radius_min/radius_max").

@@ -3,8 +3,11 @@
 // against assemblies built from the same keys, its bytes against the bytes the built System holds, and
 // the refusal (InputError with the estimate and what is available) beyond the machine's memory.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -97,6 +100,25 @@ TEST(MemoryEstimate, RefusedBeyondWhatIsAvailableWithBothFigures) {
   ASSERT_TRUE(available.has_value());
   EXPECT_GT(*available, 0.0);
   EXPECT_THROW(build_assembly(c), InputError);  // refused before the packing is made
+}
+
+// The cgroup's limit counts its anonymous memory, not its page cache (reclaimed before the kernel kills).
+TEST(MemoryEstimate, AvailableIsTheLeastOfMemAvailableAndTheCgroupsRoom) {
+  const std::filesystem::path root =
+      std::filesystem::temp_directory_path() / ("demcp_test_resources_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(root / "proc");
+  std::filesystem::create_directories(root / "sys/fs/cgroup");
+  constexpr double gib = 1024.0 * 1024.0 * 1024.0;
+  std::ofstream(root / "proc/meminfo") << "MemTotal:       16777216 kB\nMemAvailable:    8388608 kB\n";
+  EXPECT_EQ(available_memory_bytes(root.string()), 8 * gib);  // no cgroup limit
+  std::ofstream(root / "sys/fs/cgroup/memory.max") << 4 * static_cast<long long>(gib) << "\n";
+  std::ofstream(root / "sys/fs/cgroup/memory.current") << static_cast<long long>(3.5 * gib) << "\n";
+  std::ofstream(root / "sys/fs/cgroup/memory.stat") << "anon " << static_cast<long long>(gib) << "\nfile "
+                                                     << static_cast<long long>(2.5 * gib) << "\n";
+  EXPECT_EQ(available_memory_bytes(root.string()), 3 * gib);
+  std::ofstream(root / "sys/fs/cgroup/memory.max") << "max\n";
+  EXPECT_EQ(available_memory_bytes(root.string()), 8 * gib);
+  std::filesystem::remove_all(root);
 }
 
 }  // namespace
