@@ -58,6 +58,11 @@ TEST(InputFaults, PeriodicCellTooSmallForThePairSearchNamesTheKey) {
   r = run("elastic --set packing.type=fcc --set 'packing.lattice_cells=[1,1,1]' --out " + (d / "c").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(has(r, "'packing.lattice_cells'")) << r.output;
+  // An open specimen smaller than the packing's own pair search: its packing box is made wide enough,
+  // and what is left of the specimen is judged (here: no elements in it).
+  r = run("run --set specimen.shape=box --set 'specimen.size=[3e-4,3e-4,3e-4]' --quiet --out " + (d / "e").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(has(r, "no elements")) << r.output;
 }
 
 TEST(InputFaults, RequestsBeyondTheMachinesMemoryAreRefusedWithTheEstimate) {

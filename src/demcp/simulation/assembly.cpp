@@ -241,7 +241,7 @@ Assembly build_assembly(const Config& c) {
     p.radius_max = r_max;
     p.porosity = c.get_real("packing.porosity");
     p.seed = seed;
-    p.box = periodic ? a.geometry.size : Vec3(a.geometry.bounding_box() + Vec3::Constant(4.0 * r_max));
+    p.box = random_packing_box(a.geometry, r_max);
     packing = random_packing(p);
   } else if (type == "file") {
     c.require(!c.get_string("packing.file").empty(), "packing.file", "must name a file when packing.type is file");

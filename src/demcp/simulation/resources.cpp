@@ -140,7 +140,7 @@ MemoryEstimate estimate_memory(const Config& c, const SpecimenGeometry& geometry
   const double v_specimen = specimen_volume(geometry);
   MemoryEstimate m;
   if (type == "random") {
-    const Vec3 box = periodic ? geometry.size : Vec3(geometry.bounding_box() + Vec3::Constant(4.0 * r_max));
+    const Vec3 box = random_packing_box(geometry, std::max(r_min, r_max));
     const double solid = 1.0 - c.get_real("packing.porosity");
     m.packing_elements = random_count(box.prod(), solid, r_min, std::max(r_min, r_max));
     m.elements = periodic ? m.packing_elements : random_count(v_specimen, solid, r_min, std::max(r_min, r_max));
@@ -202,6 +202,13 @@ void require_memory(const MemoryEstimate& e, std::optional<double> available, co
       what, e.bytes / gib, e.elements,
       e.packing_elements > e.elements * 1.01 ? fmt::format(" carved from {:.3g}", e.packing_elements) : "", e.bonds,
       *available / gib));
+}
+
+Vec3 random_packing_box(const SpecimenGeometry& geometry, double r_max) {
+  if (geometry.shape == SpecimenShape::periodic) return geometry.size;
+  // The specimen with 2 R_max on each side, and at least the 3 contact distances 6 R_max that the
+  // packing's own pair search needs (a smaller box ended in an internal error).
+  return (geometry.bounding_box() + Vec3::Constant(4.0 * r_max)).cwiseMax(Vec3::Constant(6.0 * r_max * (1.0 + 1e-9)));
 }
 
 double min_periodic_edge(const Config& c) {

@@ -50,6 +50,10 @@ std::optional<double> available_memory_bytes(const std::string& root = "");
 // size; `what` says which keys (e.g. "specimen.size with packing.radius_min/radius_max").
 void require_memory(const MemoryEstimate& estimate, std::optional<double> available, const std::string& what);
 
+// The periodic box a random packing is made in: the cell itself, or an open specimen's bounding box
+// with 2 R_max on each side, at least 6 R_max along each edge (three of the packing's pair-search cutoffs).
+Vec3 random_packing_box(const SpecimenGeometry& geometry, double r_max);
+
 // Smallest edge of a periodic cell the pair searches work on: three of their cutoffs (the bonding
 // cutoff 2 R_max (1 + g_b/2) and, with contact on, 2 R_max + 0.2 R_min), so that each pair is met once.
 double min_periodic_edge(const Config& config);
