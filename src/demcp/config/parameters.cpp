@@ -57,8 +57,10 @@ const std::vector<ParamSpec>& parameter_table() {
               "packing fills."},
 
       {.key = "material.density", .type = real, .unit = "kg/m^3", .default_value = "8370",
-       .min = 0, .min_exclusive = true,
-       .doc = "Mass density ρ; element mass m = ρ·4/3·πR³ (MODEL.md §1)."},
+       .min = 1, .max = 1e5,
+       .doc = "Mass density ρ; element mass m = ρ·4/3·πR³ (MODEL.md §1). The range spans every solid "
+              "(osmium, the densest, is 22 590); outside it the time step or the forces leave the "
+              "floating-point range."},
 
       {.key = "bonds.gap_tolerance", .type = real, .default_value = "0.1", .min = 0,
        .doc = "Bonding gap g_b: pairs whose surface gap is at most this fraction of their mean "
@@ -250,7 +252,9 @@ const std::vector<ParamSpec>& parameter_table() {
        .doc = "Time step that density scaling aims at; it must be set when density_scaling is on."},
 
       {.key = "loading.velocity", .type = real, .unit = "m/s", .default_value = "5.0", .min = 0,
-       .doc = "Axial speed of each grip; the two grips move apart in opposite directions."},
+       .max = 1e4,
+       .doc = "Axial speed of each grip; the two grips move apart in opposite directions. At most "
+              "10 km/s, above the wave speed of any metal (a faster grip is a shock, not a test)."},
       {.key = "loading.ramp_time", .type = real, .unit = "s", .default_value = "0", .min = 0,
        .doc = "The grips accelerate smoothly (half a cosine) to full speed over this time, so no shock "
               "wave starts the test; 0 means three wave transits of the specimen, L/sqrt(E/rho) with E "

@@ -116,6 +116,10 @@ TEST(ConfigRanges, ValuesThatOverflowOrAreNotPhysicalAreRefused) {
   EXPECT_TRUE(has(strain, "--set elastic.strain=1e10")) << strain;
   EXPECT_TRUE(has(strain, "'elastic.strain'")) << strain;
   EXPECT_NO_THROW(default_config({"elastic.strain=1e-2"}));
+  // Densities and grip speeds beyond any solid ended as numerical failures (exit 3, non-finite
+  // positions at step 50) instead of input errors.
+  for (const char* assignment : {"material.density=1e300", "material.density=1e-300", "loading.velocity=1e300"})
+    EXPECT_TRUE(has(set_error(assignment), "out of range")) << assignment;
 }
 
 }  // namespace
