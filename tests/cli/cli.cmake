@@ -12,3 +12,6 @@ add_dependencies(test_no_shell demcp)
 # stale temporary files removed.
 demcp_add_test(test_output_files SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_output_files.cpp LIBS demcp_io LABEL cli)
 add_dependencies(test_output_files demcp)
+# Input at fault (sizes, devices, unwritable output, damaged run folders, values outside physics): exit 2.
+demcp_add_test(test_input_faults SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_input_faults.cpp LABEL cli)
+add_dependencies(test_input_faults demcp)
