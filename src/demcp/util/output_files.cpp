@@ -58,7 +58,8 @@ fs::path claim_output_folder(const fs::path& dir, const std::string& claim_file,
   if (dir.has_parent_path()) {
     std::error_code ec;
     fs::create_directories(dir.parent_path(), ec);
-    if (ec) throw InputError("cannot create '" + dir.parent_path().string() + "': " + ec.message());
+    if (ec) throw InputError("cannot create the output folder '" + dir.string() + "' (its parent '" +
+                       dir.parent_path().string() + "'): " + ec.message());
   }
   if (!numbered) {
     if (try_claim(dir, claim_file, true) == Claim::taken) return dir;
