@@ -100,6 +100,7 @@ TEST(ManyBodyPipeline, RotatedGrainGivesTheRotatedTarget) {
   s.elements.x_ref = s.elements.x;
   s.cell.H = R * s.cell.H;
   for (Vec3& l : s.bonds.branch_prev) l = R * l;
+  for (Vec3& l : s.bonds.ref_branch) l = R * l;
   fixtures::set_force_stiffness(s, 75.4, 0.0);
   s.model.bond.moment_factor = 0.0;
   s.model.grain_g = {g};

@@ -11,9 +11,9 @@ namespace demcp::cpu {
 
 // Stage: evaluate every bond into bond-indexed outputs and flag bonds whose strength is exceeded.
 void evaluate_bonds(System& s);
-// Many-body term (THEORY.md §2.3; manybody_stage.cpp). Recomputes its data when stale or when the
-// adjacency changed: the reference vectors from x_ref and the current cell (so call it, or evaluate
-// once, before the cell is strained), Ω_i and ΔC per grain; then V_i⁻¹ over the intact bonds.
+// Many-body term (THEORY.md §2.3; manybody_stage.cpp). Recomputes its data: when the adjacency
+// changed, the bond slots, Ω_i and ΔC per grain; then the reference vectors (each bond's ref_branch,
+// its branch at its last (re)formation) and V_i⁻¹ over the intact bonds.
 // Does nothing (and frees the data) when manybody.type is none.
 void refresh_manybody(System& s);
 // Stage, between evaluate_bonds and gather_forces: per element, its term's forces on its neighbours.

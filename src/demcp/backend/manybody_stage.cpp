@@ -18,9 +18,11 @@ bool manybody_on(const System& s) { return s.model.manybody.type != ManyBodyType
 
 bool reference_current(const System& s) {
   const ManyBodyData& M = s.manybody;
-  return M.X_ref.size() == s.adjacency.entries.size() && M.pre.size() == s.elements.size() &&
+  return M.X_active.size() == s.adjacency.entries.size() && M.pre.size() == s.elements.size() &&
          M.slot.size() == 2 * s.bonds.size();
 }
+
+bool needs_refresh(const System& s) { return s.manybody.stale || !s.manybody.changed.empty() || !reference_current(s); }
 
 // Current vectors to element el's bonded neighbours, in its adjacency order (x_j - x_i, flipped at j ends).
 void current_vectors(const System& s, std::size_t el, Vec3* out) {
@@ -39,26 +41,18 @@ Mat6 crystal_dC(const ManyBodyModel& m) {
   return dC;
 }
 
-// Reference vectors, bond slots, element volumes and per-grain ΔC for the current adjacency.
+// Bond slots, element volumes and per-grain ΔC for the current adjacency.
 void capture_reference(System& s) {
   ManyBodyData& M = s.manybody;
   const Elements& e = s.elements;
   const BondAdjacency& adj = s.adjacency;
   const Bonds& B = s.bonds;
   const std::size_t n = e.size(), entries = adj.entries.size();
-  M.X_ref.resize(entries);
   M.X_active.resize(entries);
   M.x.assign(entries, Vec3::Zero());
   M.f.assign(entries, Vec3::Zero());
   M.slot.assign(2 * B.size(), 0);
-  for (std::size_t k = 0; k < entries; ++k) {
-    const std::uint32_t entry = adj.entries[k];
-    const std::uint32_t b = entry >> 1;
-    Vec3 l = e.x_ref[B.j[b]] - e.x_ref[B.i[b]];
-    if (s.cell.periodic) l += s.cell.shift(B.image[b]);
-    M.X_ref[k] = (entry & 1u) ? Vec3(-l) : l;
-    M.slot[entry] = static_cast<std::uint32_t>(k);
-  }
+  for (std::size_t k = 0; k < entries; ++k) M.slot[adj.entries[k]] = static_cast<std::uint32_t>(k);
   // Ω_i: sphere volume over the solid fraction; a periodic cell knows its own, V_cell / Σ V_sphere
   // (a³/4 per element for FCC).
   M.omega.resize(n);
@@ -77,6 +71,35 @@ void capture_reference(System& s) {
   M.pre.resize(n);
 }
 
+// Entry k's reference vector: the bond's branch at its last (re)formation, seen from the entry's
+// element; zero once the bond has failed.
+void set_reference(ManyBodyData& M, const Bonds& B, std::uint32_t entry, std::uint32_t k) {
+  const std::uint32_t b = entry >> 1;
+  if (B.state[b] != BondState::intact) M.X_active[k].setZero();
+  else M.X_active[k] = (entry & 1u) ? Vec3(-B.ref_branch[b]) : B.ref_branch[b];
+}
+
+void precompute(System& s, std::size_t el) {
+  const std::uint32_t begin = s.adjacency.offset[el];
+  s.manybody.pre[el] =
+      manybody_precompute(s.manybody.X_active.data() + begin, static_cast<int>(s.adjacency.offset[el + 1] - begin));
+}
+
+// After re-formations and failures alone only the two entries of each such bond and the V_i of its
+// two ends change: the same values a full refresh computes, at a cost per event instead of per element.
+void refresh_changed(System& s) {
+  ManyBodyData& M = s.manybody;
+  for (const std::uint32_t b : M.changed) {
+    set_reference(M, s.bonds, 2 * b, M.slot[2 * b]);
+    set_reference(M, s.bonds, 2 * b + 1, M.slot[2 * b + 1]);
+  }
+  for (const std::uint32_t b : M.changed) {
+    precompute(s, s.bonds.i[b]);
+    precompute(s, s.bonds.j[b]);
+  }
+  M.changed.clear();
+}
+
 }  // namespace
 
 void refresh_manybody(System& s) {
@@ -87,19 +110,17 @@ void refresh_manybody(System& s) {
   if (!reference_current(s)) capture_reference(s);
   ManyBodyData& M = s.manybody;
   const BondAdjacency& adj = s.adjacency;
-  for (std::size_t k = 0; k < adj.entries.size(); ++k)
-    M.X_active[k] = s.bonds.state[adj.entries[k] >> 1] == BondState::intact ? M.X_ref[k] : Vec3::Zero();
+  for (std::uint32_t k = 0; k < adj.entries.size(); ++k) set_reference(M, s.bonds, adj.entries[k], k);
   // V_i over the intact bonds; < 3 non-coplanar ones switch the element's term off (THEORY.md §2.3).
-  for (std::size_t el = 0; el < s.elements.size(); ++el) {
-    const std::uint32_t begin = adj.offset[el];
-    M.pre[el] = manybody_precompute(M.X_active.data() + begin, static_cast<int>(adj.offset[el + 1] - begin));
-  }
+  for (std::size_t el = 0; el < s.elements.size(); ++el) precompute(s, el);
+  M.changed.clear();
   M.stale = false;
 }
 
 void evaluate_manybody(System& s) {
   if (!manybody_on(s)) return;
   if (s.manybody.stale || !reference_current(s)) refresh_manybody(s);
+  else if (!s.manybody.changed.empty()) refresh_changed(s);
   ManyBodyData& M = s.manybody;
   const BondAdjacency& adj = s.adjacency;
   const Elements& e = s.elements;
@@ -134,7 +155,7 @@ void gather_manybody_forces(System& s) {
 
 void add_manybody_stiffness(const System& s, std::vector<double>& k_tr) {
   if (!manybody_on(s)) return;
-  if (s.manybody.stale || !reference_current(s))
+  if (needs_refresh(s))
     throw std::logic_error("add_manybody_stiffness: call refresh_manybody after the bonds changed");
   const ManyBodyData& M = s.manybody;
   const BondAdjacency& adj = s.adjacency;
@@ -158,7 +179,7 @@ void add_manybody_stiffness(const System& s, std::vector<double>& k_tr) {
 
 double manybody_energy(const System& s) {
   if (!manybody_on(s)) return 0.0;
-  if (s.manybody.stale || !reference_current(s))
+  if (needs_refresh(s))
     throw std::logic_error("manybody_energy: call refresh_manybody after the bonds changed");
   const ManyBodyData& M = s.manybody;
   const BondAdjacency& adj = s.adjacency;

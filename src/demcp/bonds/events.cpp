@@ -2,7 +2,9 @@
 #include "demcp/bonds/events.hpp"
 
 #include <algorithm>
+#include <cmath>
 
+#include "demcp/bonds/manybody_reference.hpp"
 #include "demcp/bonds/network.hpp"
 
 namespace demcp {
@@ -14,6 +16,14 @@ Vec3 bond_centre(const System& s, std::uint32_t b) {
   const double l = branch.norm();
   const double ri = s.elements.radius[s.bonds.i[b]], rj = s.elements.radius[s.bonds.j[b]];
   return s.elements.x[s.bonds.i[b]] + branch * ((ri + 0.5 * (l - ri - rj)) / l);
+}
+
+// The separation d as its nearest periodic image, given the inverse cell matrix: the shortest one for
+// the cells demcp builds, whose cell vectors are orthogonal or nearly so. Open cells leave it as it is.
+Vec3 nearest_image(const Cell& cell, const Mat3& H_inv, const Vec3& d) {
+  if (!cell.periodic) return d;
+  const Vec3 fraction = H_inv * d;
+  return d - cell.H * Vec3(std::nearbyint(fraction[0]), std::nearbyint(fraction[1]), std::nearbyint(fraction[2]));
 }
 
 // A fresh stamp value marks "visited" without clearing the scratch arrays each time.
@@ -95,6 +105,9 @@ void harden_around(System& s, std::uint32_t b, const PackingScale& scale) {
       const double mean_diameter = scale.mean_diameter, r_max = scale.max_radius;
       const double reach = exponential_hardening_reach(h.h0, h.alpha, mean_diameter, h.cutoff);
       const Vec3 centre = bond_centre(s, b);
+      // Distances in a periodic cell are to the nearest image (bond centres and elements lie anywhere).
+      const Mat3 H_inv = s.cell.periodic ? Mat3(s.cell.H.inverse()) : Mat3::Identity();
+      const auto distance = [&](const Vec3& x) { return nearest_image(s.cell, H_inv, x - centre).norm(); };
       const std::uint32_t stamp = next_stamp(s);
       // Walk the element graph outwards from b's elements, keeping elements that can carry a bond
       // centre within reach; harden each bond met once.
@@ -105,13 +118,13 @@ void harden_around(System& s, std::uint32_t b, const PackingScale& scale) {
         for_each_bond_of(s, frontier[k], [&](std::uint32_t c) {
           if (s.visit_stamp[c] != stamp) {
             s.visit_stamp[c] = stamp;
-            const double d = c == b ? 0.0 : (bond_centre(s, c) - centre).norm();
+            const double d = c == b ? 0.0 : distance(bond_centre(s, c));
             harden(s, c, exponential_hardening(h.h0, h.alpha, d, mean_diameter, h.cutoff));
           }
           for (std::uint32_t other : {B.i[c], B.j[c]}) {
             if (s.element_stamp[other] == stamp) continue;
             s.element_stamp[other] = stamp;
-            if ((e.x[other] - centre).norm() <= reach + 2 * r_max) frontier.push_back(other);
+            if (distance(e.x[other]) <= reach + 2 * r_max) frontier.push_back(other);
           }
         });
       }
@@ -135,8 +148,11 @@ void apply_bond_events(System& s) {
     else ++s.counters.broken_shear;
     const double ri = e.radius[B.i[b]], rj = e.radius[B.j[b]];
     const double opening = bond_branch(s, b).norm() - ri - rj - B.gap0[b];
+    // The many-body term's reference of b changes either way (its ref_branch, or b drops out).
+    if (s.model.manybody.type != ManyBodyType::none) s.manybody.changed.push_back(b);
     if (bm.reform && may_reform(opening, B.slip[b].norm(), bm.reform_limit * 0.5 * (ri + rj))) {
       reset_bond(s, b);
+      set_manybody_reference(s, b);
       if (B.times_reformed[b] < 0xffff) ++B.times_reformed[b];
       ++s.counters.reformed;
       harden_around(s, b, scale);
@@ -146,7 +162,6 @@ void apply_bond_events(System& s) {
       B.mt[b] = 0;
       B.mb[b] = Vec3::Zero();
       ++s.counters.failed_permanently;
-      s.manybody.stale = true;  // V_i of both ends is recomputed over the remaining bonds
     }
   }
   s.events.clear();

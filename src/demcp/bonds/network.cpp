@@ -7,7 +7,7 @@ namespace demcp {
 
 void reserve_bonds(Bonds& B, std::size_t n) {
   B.i.reserve(n); B.j.reserve(n); B.image.reserve(n); B.gap0.reserve(n); B.kn.reserve(n); B.ks.reserve(n);
-  B.tensile_strength.reserve(n); B.shear_strength.reserve(n); B.rest_length.reserve(n);
+  B.tensile_strength.reserve(n); B.shear_strength.reserve(n); B.rest_length.reserve(n); B.ref_branch.reserve(n);
   B.branch_prev.reserve(n); B.fs.reserve(n); B.mt.reserve(n); B.mb.reserve(n);
   B.slip.reserve(n); B.times_reformed.reserve(n); B.state.reserve(n); B.force_j.reserve(n);
   B.torque_i.reserve(n); B.failing.reserve(n);
@@ -44,6 +44,7 @@ void reset_bond(System& s, std::uint32_t b) {
   B.kn[b] = k.kn;
   B.ks[b] = k.ks;
   B.rest_length[b] = length;
+  B.ref_branch[b] = branch;
   B.branch_prev[b] = branch;
   B.fs[b] = Vec3::Zero();
   B.mt[b] = 0;
@@ -63,6 +64,7 @@ std::uint32_t add_bond(System& s, std::uint32_t i, std::uint32_t j, const std::a
   B.tensile_strength.push_back(s.model.bond.tensile_strength);
   B.shear_strength.push_back(s.model.bond.shear_strength);
   B.rest_length.push_back(0);
+  B.ref_branch.push_back(Vec3::Zero());
   B.branch_prev.push_back(Vec3::Zero());
   B.fs.push_back(Vec3::Zero());
   B.mt.push_back(0);

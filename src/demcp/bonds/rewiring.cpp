@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "demcp/bonds/rewiring.hpp"
 
+#include "demcp/bonds/manybody_reference.hpp"
 #include "demcp/bonds/network.hpp"
 
 namespace demcp {
@@ -11,7 +12,7 @@ std::size_t create_rewired_bonds(System& s) {
   Bonds& B = s.bonds;
   // Grow by a quarter rather than let each array double on its own.
   if (B.size() + added > B.i.capacity()) reserve_bonds(B, B.size() + added + B.size() / 4);
-  for (const PairCandidate& p : s.new_pairs) add_bond(s, p.i, p.j, p.image);
+  for (const PairCandidate& p : s.new_pairs) set_manybody_reference(s, add_bond(s, p.i, p.j, p.image));
   s.counters.created += added;
   s.new_pairs.clear();
   build_adjacency(s);

@@ -26,6 +26,8 @@ struct Bonds {
   std::vector<double> tensile_strength, shear_strength;  // σ_c, τ_c (Pa)
   // History.
   std::vector<double> rest_length;   // branch length at the last (re)formation (m)
+  std::vector<Vec3> ref_branch;      // branch vector at the last (re)formation (m): the many-body
+                                     // term's reference for this bond (MODEL.md §4)
   std::vector<Vec3> branch_prev;     // branch vector at the last evaluation (m)
   std::vector<Vec3> fs;              // shear force on j (N)
   std::vector<double> mt;            // twisting moment on j about n (N m)

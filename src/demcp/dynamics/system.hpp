@@ -27,11 +27,11 @@ struct StepMeasures {
 };
 
 // Precomputed data and scratch of the many-body term (THEORY.md §2.3), empty when it is off.
-// Per adjacency entry k (element e, bond b): the reference vector from e to the other end of b, taken
-// from x_ref; its copy X_active, zero once b has failed (a zero vector adds nothing to V, W or the
-// forces, so failed bonds drop out without reordering); and e's term's force on that neighbour.
+// Per adjacency entry k (element e, bond b): the reference vector X_active from e to the other end of b,
+// ± the bond's ref_branch (its branch at its last (re)formation), zero once b has failed (a zero vector
+// adds nothing to V, W or the forces, so failed bonds drop out without reordering); and e's term's
+// force on that neighbour.
 struct ManyBodyData {
-  std::vector<Vec3> X_ref;                 // per entry (m)
   std::vector<Vec3> X_active;              // per entry (m)
   std::vector<Vec3> x;                     // per entry, scratch: current vector (m)
   std::vector<Vec3> f;                     // per entry: force of the element's term on the neighbour (N)
@@ -39,7 +39,8 @@ struct ManyBodyData {
   std::vector<ManyBodyPrecompute> pre;     // per element: V⁻¹ over intact bonds, validity
   std::vector<double> omega;               // per element: volume Ω_i (m³)
   std::vector<Mat6> dC;                    // per grain: ΔC in the sample frame (Pa)
-  bool stale = true;  // set when a bond failed: X_active and pre are recomputed before the next use
+  std::vector<std::uint32_t> changed;      // bonds re-formed or failed since the last refresh
+  bool stale = true;  // set when bonds were added: everything is recomputed before the next use
 };
 
 inline constexpr std::uint32_t no_bond = 0xffffffffu;

@@ -63,7 +63,8 @@ struct Counts {
   }
 };
 
-// The section table of format version 2 (version 1 also stored the bond radius and normal force): f(tag, count, array) for every stored array, in file order.
+// The section table of format version 3 (version 2 lacked the bonds' many-body reference BRFB, version 1
+// also stored the bond radius and normal force): f(tag, count, array) for every stored array, in file order.
 // D is CheckpointData or const CheckpointData, so writing, reading and sizing share this one list.
 template <class D, class F>
 void for_each_section(D& d, F&& f) {
@@ -89,6 +90,7 @@ void for_each_section(D& d, F&& f) {
   f("BTEN", Count::bonds, b.tensile_strength);
   f("BSHR", Count::bonds, b.shear_strength);
   f("BRST", Count::bonds, b.rest_length);
+  f("BRFB", Count::bonds, b.ref_branch);
   f("BBRP", Count::bonds, b.branch_prev);
   f("BFS_", Count::bonds, b.fs);
   f("BMT_", Count::bonds, b.mt);
@@ -177,6 +179,7 @@ std::optional<std::string> find_problem(const CheckpointData& d) {
       return bad("tensile or shear strength is not finite and >= 0");
     }
     if (!finite_nonnegative(b.rest_length[k])) return bad("rest_length is not finite and >= 0");
+    if (!b.ref_branch[k].allFinite()) return bad("ref_branch is not finite");
     if (!b.branch_prev[k].allFinite()) return bad("branch_prev is not finite");
     if (!std::isfinite(b.mt[k])) return bad("mt is not finite");
     if (!b.fs[k].allFinite() || !b.mb[k].allFinite()) return bad("fs or mb is not finite");

@@ -2,27 +2,27 @@
 // Restart files: everything a run needs to continue bit-for-bit (ECOSYSTEM.md §1.6), as one binary,
 // little-endian, versioned file with a CRC-32 over its content, written atomically (atomic_file.hpp).
 //
-// Format version 2, in file order (u8/u16/u32/u64/i8/i32 little-endian integers, f64 IEEE 754):
+// Format version 3, in file order (u8/u16/u32/u64/i8/i32 little-endian integers, f64 IEEE 754):
 //   "DEMCPCKP"                       8 bytes magic
-//   version                          u32 (= 2)
+//   version                          u32 (= 3)
 //   header                           u64 n (elements), m (bonds), n_loading_state, n_loading_ids,
 //                                    n_run_state (bytes of run_state_json); f64 dt, time; u64 step;
 //                                    u64 broken_tension, broken_shear, reformed, failed_permanently,
 //                                    created; u64 config_hash, rng_state; u8 periodic; f64 H[9]
 //                                    (column-major)                              = 193 bytes
-//   30 sections, in the order of the table in checkpoint.cpp, each:
+//   31 sections, in the order of the table in checkpoint.cpp, each:
 //                                    4-char tag, u32 element size, u64 count, count × size raw bytes
 //       elements (count n):  x x_ref v omega force torque (3 f64), radius inv_mass inv_inertia (f64),
 //                            grain (i32), motion (u8)                    = 173 bytes per element
 //       bonds (count m):     i j (u32), image (3 i8), gap0 kn ks tensile_strength shear_strength
-//                            rest_length (f64), branch_prev (3 f64), fs (3 f64), mt (f64),
+//                            rest_length (f64), ref_branch branch_prev fs (3 f64), mt (f64),
 //                            mb slip (3 f64), times_reformed (u16), state (u8)
-//                                                                        = 166 bytes per bond
-//                            (version 1 also stored the bond radius and normal force, which follow
-//                            from the rest: core/bonds.hpp)
+//                                                                        = 190 bytes per bond
+//                            (version 2 lacked ref_branch; version 1 also stored the bond radius and
+//                            normal force, which follow from the rest: core/bonds.hpp)
 //       loading_state (f64), loading_ids (u32), run_state_json (u8)
 //   CRC-32 (IEEE 802.3)              u32 of every byte before it
-// Fixed overhead: 12 + 193 + 30 × 16 + 4 = 689 bytes.
+// Fixed overhead: 12 + 193 + 31 × 16 + 4 = 705 bytes.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -38,7 +38,7 @@
 
 namespace demcp {
 
-inline constexpr std::uint32_t checkpoint_format_version = 2;
+inline constexpr std::uint32_t checkpoint_format_version = 3;
 
 
 // What a restart needs, as plain data. Of `bonds`, the per-step outputs force_j, torque_i and failing are not stored (the next force evaluation recomputes them): read_checkpoint sizes them

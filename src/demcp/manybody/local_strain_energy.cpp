@@ -2,6 +2,7 @@
 #include "demcp/manybody/local_strain_energy.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <cmath>
 
 #include "demcp/analysis/local_strain.hpp"
@@ -35,6 +36,20 @@ double manybody_energy_forces(const Vec3* X, const Vec3* x, int count,
   const Mat3 G = omega * F * stress_from_voigt(s) * pre.V_inv;
   for (int j = 0; j < count; ++j) f_neighbours[j].noalias() = -G * X[j];
   return 0.5 * omega * e.dot(s);
+}
+
+Mat3 manybody_deformation_gradient(const Vec3* X, const Vec3* x, int count, const ManyBodyPrecompute& pre) {
+  if (!pre.valid) return Mat3::Identity();
+  Mat3 D = Mat3::Zero();
+  for (int j = 0; j < count; ++j) D.noalias() += (x[j] - X[j]) * X[j].transpose();
+  return Mat3::Identity() + D * pre.V_inv;
+}
+
+Mat3 polar_rotation(const Mat3& F) {
+  if (!(F.determinant() > 0)) return Mat3::Identity();
+  // F = P Σ Qᵀ gives R = P Qᵀ, a proper rotation since det F > 0.
+  const Eigen::JacobiSVD<Mat3> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return svd.matrixU() * svd.matrixV().transpose();
 }
 
 double strain_eigenvalue_bound(const Mat6& dC) {

@@ -28,6 +28,14 @@ double manybody_energy_forces(const Vec3* X, const Vec3* x, int count,
                               const ManyBodyPrecompute& pre, double omega, const Mat6& dC,
                               Vec3* f_neighbours);
 
+// The term's best-fit deformation gradient F = I + Σ_j (x_j − X_j) X_jᵀ V⁻¹ (as in
+// manybody_energy_forces); the identity for an invalid precompute. No allocation.
+Mat3 manybody_deformation_gradient(const Vec3* X, const Vec3* x, int count, const ManyBodyPrecompute& pre);
+
+// The rotation R of the polar decomposition F = R U (U symmetric positive definite); the identity when
+// det F ≤ 0 (an inverted neighbourhood has no such decomposition).
+Mat3 polar_rotation(const Mat3& F);
+
 // Largest |eigenvalue| of ΔC as a map of symmetric strain tensors (its Mandel form W ΔC W,
 // W = diag(1, 1, 1, √2, √2, √2)): ½ E:ΔC:E <= ½ λ |E|². For cubic ΔC: max(|d11 + 2 d12|, |d11 − d12|, 2|d44|).
 double strain_eigenvalue_bound(const Mat6& dC);

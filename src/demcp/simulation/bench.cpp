@@ -96,11 +96,11 @@ std::size_t system_bytes(const System& s) {
   return held(e.x) + held(e.x_ref) + held(e.v) + held(e.omega) + held(e.force) + held(e.torque) +
          held(e.radius) + held(e.inv_mass) + held(e.inv_inertia) + held(e.grain) + held(e.motion) +
          held(B.i) + held(B.j) + held(B.image) + held(B.gap0) + held(B.kn) + held(B.ks) +
-         held(B.tensile_strength) + held(B.shear_strength) + held(B.rest_length) + held(B.branch_prev) +
-         held(B.fs) + held(B.mt) + held(B.mb) + held(B.slip) + held(B.times_reformed) +
+         held(B.tensile_strength) + held(B.shear_strength) + held(B.rest_length) + held(B.ref_branch) +
+         held(B.branch_prev) + held(B.fs) + held(B.mt) + held(B.mb) + held(B.slip) + held(B.times_reformed) +
          held(B.state) + held(B.force_j) + held(B.torque_i) + held(B.failing) +
          held(s.adjacency.offset) + held(s.adjacency.entries) + held(s.events) + held(s.visit_stamp) +
-         held(s.element_stamp) + held(s.walk) + held(s.manybody.X_ref) + held(s.manybody.X_active) +
+         held(s.element_stamp) + held(s.walk) + held(s.manybody.X_active) +
          held(s.manybody.x) + held(s.manybody.f) + held(s.manybody.slot) + held(s.manybody.pre) +
          held(s.manybody.omega) + held(s.manybody.dC);
 }

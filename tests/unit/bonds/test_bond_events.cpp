@@ -7,6 +7,7 @@
 #include "demcp/bonds/events.hpp"
 #include "demcp/bonds/failure.hpp"
 #include "demcp/dynamics/step.hpp"
+#include "demcp/neighbor/pair_search.hpp"
 
 using namespace demcp;
 
@@ -72,6 +73,57 @@ TEST(BondEvents, ReformLimitMeasuresAccumulatedSlip) {
   EXPECT_FALSE(may_reform(0.1, 0.0, 0.1));
 }
 
+namespace {
+
+// Element 1 of a bonded pair slides across the bond (along y) by `total`, in small steps with a force
+// evaluation each, as the bond's slip accumulates during a run.
+void slide(System& s, double total, int steps) {
+  for (int k = 0; k < steps; ++k) {
+    s.elements.x[1].y() += total / steps;
+    evaluate_forces(s, false);
+  }
+}
+
+// Fails bond 0 of the pair in shear now and applies the event.
+void fail_in_shear(System& s) {
+  s.bonds.shear_strength[0] = 0;
+  evaluate_forces(s, false);
+  ASSERT_EQ(s.bonds.failing[0], static_cast<std::uint8_t>(FailureMode::shear));
+  s.events = {0};
+  apply_bond_events(s);
+}
+
+}  // namespace
+
+TEST(BondEvents, DeltaMaxIsTestedOnTheNetSlipSoSlipThatReversesMayReform) {
+  // δ_max = 0.2 × 0.5 = 0.1 (MODEL.md §5). Sliding 0.08 out and 0.08 back is a path of 0.16 but no net
+  // displacement from the bonded geometry: the bond re-forms. Sliding 0.12 one way fails it for good.
+  const auto pair = [] {
+    System s = fixtures::bonded_pair(0.5);
+    s.model.bond.reform_limit = 0.2;
+    s.bonds.tensile_strength[0] = s.bonds.shear_strength[0] = 1e30;
+    return s;
+  };
+  {
+    System s = pair();
+    slide(s, 0.08, 40);
+    EXPECT_NEAR(s.bonds.slip[0].norm(), 0.08, 0.08 * 1e-2);  // the slip follows the contact
+    slide(s, -0.08, 40);
+    // Each increment is exact to first order in its step: the way back leaves at most N Δ² = 1.6e-4.
+    EXPECT_LT(s.bonds.slip[0].norm(), 1.6e-4);
+    fail_in_shear(s);
+    EXPECT_EQ(s.bonds.state[0], BondState::intact);
+    EXPECT_EQ(s.counters.reformed, 1u);
+  }
+  {
+    System s = pair();
+    slide(s, 0.12, 60);
+    fail_in_shear(s);
+    EXPECT_EQ(s.bonds.state[0], BondState::failed);
+    EXPECT_EQ(s.counters.failed_permanently, 1u);
+  }
+}
+
 TEST(Hardening, ExponentialDecayAndReach) {
   // h = h0 exp(-α d/d̄): one diameter away with α = 2 gives 0.016 e^-2 (PAPER_NOTES.md §5.2).
   EXPECT_NEAR(exponential_hardening(0.016, 2.0, 1.0, 1.0, 1e-5), 0.016 * std::exp(-2.0), 1e-15);
@@ -120,4 +172,42 @@ TEST(Hardening, NeighbourSchemeHardensSharedElementBondsOnly) {
     EXPECT_DOUBLE_EQ(s.bonds.shear_strength[1], c * 1.002);
     EXPECT_DOUBLE_EQ(s.bonds.shear_strength[2], scheme == HardeningScheme::next_nearest ? c * 1.002 : c);
   }
+}
+
+TEST(Hardening, ExponentialSchemeInAPeriodicCellUsesTheNearestImage) {
+  // 6³ FCC cell (lattice constant 1, cell 6 wide), α = 2: reach ln(h0/cutoff) d̄/α = 2.6 < 3, half the
+  // cell. The bond whose centre is nearest the cell's corner hardens bonds on every side of it, most
+  // across the boundary; each must get h0 exp(−α d/d̄) at its nearest-image distance d, as a loop over
+  // all bonds gives.
+  System s = fixtures::periodic_lattice(LatticeType::fcc, 6);
+  s.model.hardening.scheme = HardeningScheme::exponential;
+  s.model.hardening.alpha = 2;
+  const HardeningModel& h = s.model.hardening;
+  const double L = 6.0, mean_diameter = 2 * s.elements.radius[0];
+  const auto centre = [&](std::uint32_t c) {
+    const Vec3 xi = s.elements.x[s.bonds.i[c]];
+    const Vec3 branch = s.elements.x[s.bonds.j[c]] - xi + s.cell.shift(s.bonds.image[c]);
+    return Vec3(xi + 0.5 * branch);  // equal radii: the midpoint
+  };
+  const auto nearest = [&](Vec3 d) {
+    for (int k = 0; k < 3; ++k) d[k] -= L * std::round(d[k] / L);
+    return d;
+  };
+  std::uint32_t b = 0;
+  for (std::uint32_t c = 1; c < s.bonds.size(); ++c)
+    if (nearest(centre(c)).norm() < nearest(centre(b)).norm()) b = c;
+  const std::vector<double> before = s.bonds.shear_strength;
+  harden_around(s, b, packing_scale(s.elements));
+  int hardened = 0, across = 0;
+  for (std::uint32_t c = 0; c < s.bonds.size(); ++c) {
+    const Vec3 d = nearest(centre(c) - centre(b));
+    const double inc = exponential_hardening(h.h0, h.alpha, d.norm(), mean_diameter, h.cutoff);
+    EXPECT_NEAR(s.bonds.shear_strength[c], before[c] * (1 + inc), 1e-13 * before[c]) << "bond " << c;
+    if (inc > 0) {
+      ++hardened;
+      if ((centre(c) - centre(b) - d).norm() > 1) ++across;
+    }
+  }
+  EXPECT_GT(hardened, 100);
+  EXPECT_GT(across, hardened / 4);  // the wrap is exercised
 }

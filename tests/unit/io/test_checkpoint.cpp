@@ -112,7 +112,7 @@ CheckpointData random_data(std::size_t n, std::size_t m, std::uint64_t seed) {
     fill(*v, m, edge_nonnegative, [&] { return r.nonnegative(); });
   }
   fill(b.mt, m, edge_any, [&] { return r.any(); });
-  for (auto* v : {&b.branch_prev, &b.fs, &b.mb, &b.slip}) fill(*v, m, r);
+  for (auto* v : {&b.ref_branch, &b.branch_prev, &b.fs, &b.mb, &b.slip}) fill(*v, m, r);
 
   d.cell.periodic = true;
   d.cell.H << 1e-3, 2e-5, 0, -3e-5, 2e-3, 1e-5, 0, 0, 3e-3;
@@ -172,7 +172,7 @@ const std::vector<SectionSpec> sections = {
     {"ETRQ", 24, 'n'}, {"ERAD", 8, 'n'},  {"EIMS", 8, 'n'},  {"EIIN", 8, 'n'},  {"EGRN", 4, 'n'},
     {"EMOT", 1, 'n'},  {"BI__", 4, 'm'},  {"BJ__", 4, 'm'},  {"BIMG", 3, 'm'},  {"BGP0", 8, 'm'},
     {"BKN_", 8, 'm'},  {"BKS_", 8, 'm'},  {"BTEN", 8, 'm'},  {"BSHR", 8, 'm'},  {"BRST", 8, 'm'},
-    {"BBRP", 24, 'm'}, {"BFS_", 24, 'm'}, {"BMT_", 8, 'm'},
+    {"BRFB", 24, 'm'}, {"BBRP", 24, 'm'}, {"BFS_", 24, 'm'}, {"BMT_", 8, 'm'},
     {"BMB_", 24, 'm'}, {"BSLP", 24, 'm'}, {"BREF", 2, 'm'},  {"BSTA", 1, 'm'},  {"LDST", 8, 's'},
     {"LDID", 4, 'i'},  {"RUNJ", 1, 'j'}};
 
@@ -246,6 +246,7 @@ TEST_F(Checkpoint, RoundTripRestoresEveryBit) {
   EXPECT_TRUE(same_bytes(p.tensile_strength, q.tensile_strength));
   EXPECT_TRUE(same_bytes(p.shear_strength, q.shear_strength));
   EXPECT_TRUE(same_bytes(p.rest_length, q.rest_length));
+  EXPECT_TRUE(same_bytes(p.ref_branch, q.ref_branch));
   EXPECT_TRUE(same_bytes(p.branch_prev, q.branch_prev));
   EXPECT_TRUE(same_bytes(p.fs, q.fs));
   EXPECT_TRUE(same_bytes(p.mt, q.mt));
@@ -301,9 +302,9 @@ TEST_F(Checkpoint, FileSizeFollowsTheFormatTable) {
   EXPECT_EQ(per_element, 6 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::int32_t) + sizeof(Motion));
   EXPECT_EQ(per_element, 173u);
   EXPECT_EQ(per_bond, 2 * sizeof(std::uint32_t) + sizeof(std::array<std::int8_t, 3>) + 7 * sizeof(double) +
-                          4 * sizeof(Vec3) + sizeof(std::uint16_t) + sizeof(BondState));
-  EXPECT_EQ(per_bond, 166u);
-  EXPECT_EQ(header_bytes + sections.size() * 16 + 4, 689u);
+                          5 * sizeof(Vec3) + sizeof(std::uint16_t) + sizeof(BondState));
+  EXPECT_EQ(per_bond, 190u);
+  EXPECT_EQ(header_bytes + sections.size() * 16 + 4, 705u);
   EXPECT_EQ(fs::file_size(path), predicted);
 }
 
@@ -368,12 +369,12 @@ TEST_F(Checkpoint, OtherFormatVersionsAreRefusedNamingBoth) {
   const fs::path path = dir_ / "c.bin";
   write_checkpoint(path, random_data(10, 20, 19));
   std::string bytes = read_bytes(path);
-  patch<std::uint32_t>(bytes, 8, 3);
+  patch<std::uint32_t>(bytes, 8, 4);
   write_bytes(path, bytes);
   const std::string newer = read_error(path);
-  EXPECT_TRUE(contains(newer, "version 3")) << newer;
+  EXPECT_TRUE(contains(newer, "version 4")) << newer;
   EXPECT_TRUE(contains(newer, "newer")) << newer;
-  EXPECT_TRUE(contains(newer, "reads version 2")) << newer;
+  EXPECT_TRUE(contains(newer, "reads version 3")) << newer;
   EXPECT_TRUE(contains(newer, path.string())) << newer;
 
   patch<std::uint32_t>(bytes, 8, 0);
