@@ -7,3 +7,6 @@ demcp_add_test(test_manybody_fit SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_manybody
 if(TARGET test_manybody_fit)
   target_compile_definitions(test_manybody_fit PRIVATE DEMCP_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
 endif()
+demcp_add_test(test_manybody_plasticity SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_manybody_plasticity.cpp
+  LIBS demcp_simulation LABEL physics)
+target_compile_definitions(test_manybody_plasticity PRIVATE DEMCP_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
