@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "demcp/bonds/manybody_reference.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include "demcp/bonds/network.hpp"
 #include "demcp/manybody/local_strain_energy.hpp"
 
 namespace demcp {
 
 namespace {
+
+// Above this condition number of an element's reference fabric a re-formed bond keeps its reference.
+constexpr double kMaxCondition = 100.0;
 
 // Whether the term's data describes the current bond lists (a refresh since the last rebuild).
 bool data_current(const System& s) {
@@ -16,8 +21,8 @@ bool data_current(const System& s) {
 }
 
 // Element el's best-fit F over its reference vectors of the last refresh and its current bond vectors
-// (into the term's scratch, which the next evaluation overwrites); valid: whether its term is on.
-Mat3 element_gradient(System& s, std::uint32_t el, bool& valid) {
+// (into the term's scratch, which the next evaluation overwrites); its term is on (pre valid).
+Mat3 element_gradient(System& s, std::uint32_t el) {
   ManyBodyData& M = s.manybody;
   const BondAdjacency& adj = s.adjacency;
   const std::uint32_t begin = adj.offset[el], end = adj.offset[el + 1];
@@ -26,22 +31,43 @@ Mat3 element_gradient(System& s, std::uint32_t el, bool& valid) {
     const Vec3 l = bond_branch(s, entry >> 1);
     M.x[k] = (entry & 1u) ? Vec3(-l) : l;
   }
-  valid = M.pre[el].valid;
   return manybody_deformation_gradient(M.X_active.data() + begin, M.x.data() + begin, static_cast<int>(end - begin),
                                        M.pre[el]);
+}
+
+// Whether el's reference fabric V = Σ X Xᵀ has a condition number of at most kMaxCondition.
+bool well_conditioned(const System& s, std::uint32_t el) {
+  const ManyBodyData& M = s.manybody;
+  Mat3 V = Mat3::Zero();
+  for (std::uint32_t k = s.adjacency.offset[el]; k < s.adjacency.offset[el + 1]; ++k)
+    V.noalias() += M.X_active[k] * M.X_active[k].transpose();
+  const Vec3 lambda = Eigen::SelfAdjointEigenSolver<Mat3>(V, Eigen::EigenvaluesOnly).eigenvalues();
+  return lambda[2] <= kMaxCondition * lambda[0];
 }
 
 }  // namespace
 
 void set_manybody_reference(System& s, std::uint32_t b) {
   Bonds& B = s.bonds;
-  B.ref_branch[b] = bond_branch(s, b);
-  if (s.model.manybody.type == ManyBodyType::none || !data_current(s)) return;
-  bool valid_i = false, valid_j = false;
-  const Mat3 F_i = element_gradient(s, B.i[b], valid_i), F_j = element_gradient(s, B.j[b], valid_j);
-  if (!valid_i && !valid_j) return;
-  const Mat3 F = valid_i && valid_j ? Mat3(0.5 * (F_i + F_j)) : valid_i ? F_i : F_j;
-  B.ref_branch[b] = polar_rotation(F).transpose() * B.ref_branch[b];
+  const Vec3 branch = bond_branch(s, b);
+  if (s.model.manybody.type == ManyBodyType::none || !data_current(s)) {
+    B.ref_branch[b] = branch;
+    return;
+  }
+  const std::uint32_t ends[2] = {B.i[b], B.j[b]};
+  Mat3 sum = Mat3::Zero();
+  int fits = 0;
+  for (const std::uint32_t el : ends) {
+    if (!s.manybody.pre[el].valid) continue;
+    // A fit that is nearly exact along some direction amplifies any mismatch between its reference
+    // vectors by its condition number: there a new reference in today's geometry beside older ones
+    // would strain the element arbitrarily. Such a bond keeps its reference (a created one, add_bond's:
+    // its branch now).
+    if (!well_conditioned(s, el)) return;
+    sum += element_gradient(s, el);
+    ++fits;
+  }
+  B.ref_branch[b] = fits == 0 ? branch : Vec3(polar_rotation(sum / fits).transpose() * branch);
 }
 
 }  // namespace demcp

@@ -44,7 +44,6 @@ void reset_bond(System& s, std::uint32_t b) {
   B.kn[b] = k.kn;
   B.ks[b] = k.ks;
   B.rest_length[b] = length;
-  B.ref_branch[b] = branch;
   B.branch_prev[b] = branch;
   B.fs[b] = Vec3::Zero();
   B.mt[b] = 0;
@@ -64,7 +63,7 @@ std::uint32_t add_bond(System& s, std::uint32_t i, std::uint32_t j, const std::a
   B.tensile_strength.push_back(s.model.bond.tensile_strength);
   B.shear_strength.push_back(s.model.bond.shear_strength);
   B.rest_length.push_back(0);
-  B.ref_branch.push_back(Vec3::Zero());
+  B.ref_branch.push_back(bond_branch(s, b));
   B.branch_prev.push_back(Vec3::Zero());
   B.fs.push_back(Vec3::Zero());
   B.mt.push_back(0);

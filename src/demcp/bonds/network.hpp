@@ -40,11 +40,13 @@ bool within_bonding_gap(const System& s, std::uint32_t i, std::uint32_t j, const
 // The bond joining i < j in any state, from the adjacency, or no_bond.
 std::uint32_t find_bond(const System& s, std::uint32_t i, std::uint32_t j);
 
-// Appends a stress-free bond between i < j at the current geometry; returns its index.
+// Appends a stress-free bond between i < j at the current geometry, its many-body reference the current
+// branch; returns its index.
 std::uint32_t add_bond(System& s, std::uint32_t i, std::uint32_t j, const std::array<std::int8_t, 3>& image);
 
 // Resets bond b to stress-free at the current geometry (creation and reformation), re-evaluating its
-// stiffness from its current direction in the crystal frame of its grains.
+// stiffness from its current direction in the crystal frame of its grains. Its many-body reference is
+// set_manybody_reference's (bonds/manybody_reference.hpp).
 void reset_bond(System& s, std::uint32_t b);
 
 // Reserves room for n bonds in every bond array (growing by push_back would double the memory).

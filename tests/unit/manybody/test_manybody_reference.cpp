@@ -118,3 +118,34 @@ TEST(ManyBodyReference, OneBondReformedInARigidlyRotatedAssemblyLeavesItStrainFr
   // strain of order 0.3 / 13, forces comparable to `scale`.
   EXPECT_LT(largest_term_force(s), 1e-12 * scale);
 }
+
+TEST(ManyBodyReference, AReformedBondOfAnIllConditionedNeighbourhoodKeepsItsReference) {
+  // Element 0 bonded to three neighbours (each of which has too few bonds for a term of its own): along
+  // x, y and (0.6, 0.6, h). At h = 1 the fabric is well conditioned and bond 0 re-forms with the
+  // reference Rᵀ l (F = R U homogeneous); at h = 0.02 (condition number about 3 000) it keeps its own,
+  // as any mismatch between its reference vectors would be amplified that much.
+  for (const double h : {1.0, 0.02}) {
+    System s;
+    s.elements.resize(4);
+    s.elements.x = {Vec3::Zero(), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0.6, 0.6, h).normalized()};
+    s.elements.x_ref = s.elements.x;
+    for (double& r : s.elements.radius) r = 0.5;
+    fixtures::set_unit_masses(s);
+    for (std::uint32_t j = 1; j < 4; ++j) add_bond(s, 0, j, {0, 0, 0});
+    build_adjacency(s);
+    s.model.manybody.type = ManyBodyType::volumetric;
+    s.model.manybody.K_v = 1.0;
+    s.model.bond.reform = true;
+    s.model.bond.reform_limit = 10.0;
+    cpu::refresh_manybody(s);
+    const Vec3 assembled = s.bonds.ref_branch[0];
+    deform(s, rotation() * stretch());
+    largest_term_force(s);
+    reform(s, {0});
+    if (h == 1.0) {
+      EXPECT_LT((s.bonds.ref_branch[0] - rotation().transpose() * s.elements.x[1]).norm(), 1e-12);
+    } else {
+      EXPECT_EQ(s.bonds.ref_branch[0], assembled);
+    }
+  }
+}
