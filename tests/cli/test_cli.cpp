@@ -331,13 +331,10 @@ TEST(Cli, TimestepAboveTheCriticalStepIsRefusedUnlessForced) {
   const Result forced = run("run" + small_run + " --max-steps 2000" + dt(10 * critical) +
                             " --set dynamics.allow_unstable_timestep=true --out " + (d / "forced").string());
   EXPECT_NE(forced.output.find("warning: dynamics.timestep"), std::string::npos) << forced.output;
-  // It blows up, and says so: either as a numerical failure (exit 3) or, when the exploding bonds all
-  // break before anything overflows, as elements flung out of the domain.
-  if (forced.code != 3) {
-    EXPECT_EQ(forced.code, 0) << forced.output;
-    EXPECT_GT(summary_number(read(d / "forced" / "summary.json"), "elements_escaped_max"), 0);
-    EXPECT_NE(forced.output.find("left the domain"), std::string::npos) << forced.output;
-  }
+  // It blows up, and says so with exit 3: a non-finite state, or (when the exploding bonds all break
+  // before anything overflows) energy from nowhere or elements flung out of the domain.
+  EXPECT_EQ(forced.code, 3) << forced.output;
+  EXPECT_NE(forced.output.find("numerical failure at step "), std::string::npos) << forced.output;
 }
 
 TEST(Cli, BlowUpIsExitThreeNamingStepAndElementAndOutputsStayValid) {

@@ -12,6 +12,7 @@ namespace demcp {
 RunChecks::RunChecks(const System& s, const RunCheckSettings& settings)
     : settings_(settings), box_(bounding_box(s.elements.x_ref)), pieces_(s.elements.size()) {
   margin_ = settings.escape_margin * (box_.hi - box_.lo).maxCoeff();
+  blow_up_margin_ = std::max(settings.escape_margin, blow_up_escape_margin) * (box_.hi - box_.lo).maxCoeff();
 }
 
 void RunChecks::warn_once(std::ostream& out, std::string message) {
@@ -36,6 +37,7 @@ void RunChecks::at_record(const System& s, double ratio, std::ostream& warn) {
 
   escaped_ = count_escaped(s.elements.x, s.elements.motion, box_, margin_);
   escaped_max_ = std::max(escaped_max_, escaped_);
+  escaped_far_ = blow_up_margin_ > margin_ ? count_escaped(s.elements.x, s.elements.motion, box_, blow_up_margin_) : escaped_;
   if (escaped_ > 0 && !escape_first_step_) {
     escape_first_step_ = s.step;
     warn_once(warn, fmt::format("step {}: {} free element(s) left the domain (more than {:.3g} m outside the "
@@ -53,6 +55,48 @@ void RunChecks::at_record(const System& s, double ratio, std::ostream& warn) {
   }
 }
 
+std::string blow_up(const BlowUpInputs& in) {
+  if (static_cast<double>(in.escaped) > blow_up_escaped_fraction * static_cast<double>(in.elements))
+    return fmt::format("{} of {} elements left the domain (more than {:g} % of them)", in.escaped, in.elements,
+                       100 * blow_up_escaped_fraction);
+  const double energy_bound = blow_up_energy_factor * std::max(in.grip_work, 0.0) + in.energy_floor;
+  if (!(in.kinetic_energy_free <= energy_bound))
+    return fmt::format("the kinetic energy {:.3g} J is above {:g} times the work the grips did, {:.3g} J (plus "
+                       "{:.3g} J): energy came from nowhere",
+                       in.kinetic_energy_free, blow_up_energy_factor, in.grip_work, in.energy_floor);
+  const double slack = blow_up_length_slack * in.grip_gap0;
+  if (!(in.extensometer_elongation <= in.grip_elongation + slack && in.extensometer_elongation >= -slack))
+    return fmt::format("the extensometer's elongation {:.3g} m is beyond what the grips' {:.3g} m allows (± {:g} "
+                       "of their gap, {:.3g} m)",
+                       in.extensometer_elongation, in.grip_elongation, blow_up_length_slack, slack);
+  return {};
+}
+
+double free_kinetic_energy(const System& s) {
+  const Elements& e = s.elements;
+  double k = 0;
+  for (std::size_t el = 0; el < e.size(); ++el)
+    if (e.motion[el] == Motion::free)
+      k += 0.5 * (e.v[el].squaredNorm() / e.inv_mass[el] + e.omega[el].squaredNorm() / e.inv_inertia[el]);
+  return k;
+}
+
+void RunChecks::check_bounds(const System& s, double extensometer_elongation, double grip_elongation,
+                             double grip_gap0) const {
+  const std::string why = blow_up({.elements = s.elements.size(),
+                                   .escaped = escaped_far_,
+                                   .kinetic_energy_free = free_kinetic_energy(s),
+                                   .grip_work = grip_work_,
+                                   .energy_floor = settings_.energy_floor,
+                                   .extensometer_elongation = extensometer_elongation,
+                                   .grip_elongation = grip_elongation,
+                                   .grip_gap0 = grip_gap0});
+  if (!why.empty())
+    throw NumericalError(fmt::format("numerical failure at step {}: the run blew up: {} (time step too large? see "
+                                     "dynamics.safety_factor and dynamics.timestep)",
+                                     s.step, why));
+}
+
 namespace {
 nlohmann::json step_or_null(const std::optional<std::uint64_t>& step) {
   return step ? nlohmann::json(*step) : nlohmann::json(nullptr);
@@ -68,6 +112,7 @@ void RunChecks::add_to_summary(nlohmann::json& j) const {
   j["quasi_static_ratio_max"] = ratio_max_;
   j["quasi_static_exceeded_records"] = ratio_exceeded_records_;
   j["quasi_static_first_exceeded_step"] = step_or_null(ratio_first_step_);
+  j["grip_work_J"] = grip_work_;
   j["elements_escaped"] = escaped_;
   j["elements_escaped_max"] = escaped_max_;
   j["escape_first_step"] = step_or_null(escape_first_step_);
@@ -81,6 +126,7 @@ void RunChecks::add_to_summary(nlohmann::json& j) const {
 
 std::string RunChecks::save() const {
   nlohmann::json j;
+  j["grip_work"] = grip_work_;
   j["ratio_max"] = ratio_max_;
   j["ratio_exceeded_records"] = ratio_exceeded_records_;
   j["ratio_first_step"] = step_or_null(ratio_first_step_);
@@ -99,6 +145,10 @@ std::string RunChecks::save() const {
 void RunChecks::restore(const std::string& text, const std::string& source) {
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
+    if (!j.contains("grip_work"))
+      throw InputError(source + ": written by an earlier demcp, whose run state has no grip work for the blow-up "
+                                "checks; finish that run with the version that started it");
+    grip_work_ = j.at("grip_work").get<double>();
     ratio_max_ = j.at("ratio_max").get<double>();
     ratio_exceeded_records_ = j.at("ratio_exceeded_records").get<std::uint64_t>();
     ratio_first_step_ = step_from(j.at("ratio_first_step"));

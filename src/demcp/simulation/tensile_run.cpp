@@ -26,6 +26,8 @@
 #include "demcp/simulation/fields.hpp"
 #include "demcp/simulation/frames.hpp"
 #include "demcp/simulation/run_checks.hpp"
+#include "demcp/simulation/run_limits.hpp"
+#include "demcp/simulation/run_resume.hpp"
 #include "demcp/util/error.hpp"
 
 namespace demcp {
@@ -82,10 +84,47 @@ namespace {
 // Everything a run needs besides the System, so a checkpoint can restore it.
 struct RunState {
   TensileRig rig;
-  std::int64_t max_steps = 0;
+  std::int64_t max_steps = 0;  // loading.max_steps, else the run's budget; 0: none (only --max-steps bounds it)
   int floaters_removed = 0;
   double critical_dt = 0;
+  RowDigest csv_digest;                 // of the CSV rows on the record schedule so far
+  std::optional<StopReason> finished;   // the test is complete: fractured, strain limit or budget
 };
+
+// The energy the grips put into the specimen per second: minus the bond forces on the grip elements
+// (the specimen's pull on them) dotted with their velocities.
+double grip_power(const System& s, const TensileRig& rig) {
+  double p = 0;
+  for (const auto* grip : {&rig.grip_bottom, &rig.grip_top})
+    for (std::uint32_t e : *grip) p -= s.elements.force[e].dot(s.elements.v[e]);
+  return p;
+}
+
+// The checkpoint's run state: the run checks' JSON with the CSV digest and whether the test is complete.
+std::string run_state_json(const RunChecks& checks, const RunState& st) {
+  nlohmann::json j = nlohmann::json::parse(checks.save());
+  j["csv_digest"] = st.csv_digest.value();
+  j["finished"] = st.finished ? nlohmann::json(stop_reason_name(*st.finished)) : nlohmann::json(nullptr);
+  return j.dump();
+}
+
+struct ResumeMarks {
+  std::uint64_t csv_digest = 0;
+  std::string finished;  // empty: not finished
+};
+
+ResumeMarks resume_marks(const std::string& run_state, const std::string& source) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(run_state);
+    if (!j.contains("csv_digest") || !j.contains("finished"))
+      throw InputError(source + ": written by an earlier demcp, without the CSV digest that ties the folder's files "
+                                "together; finish that run with the version that started it");
+    return {j.at("csv_digest").get<std::uint64_t>(),
+            j.at("finished").is_null() ? std::string() : j.at("finished").get<std::string>()};
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source + ": the run state is malformed (" + e.what() + ")");
+  }
+}
 
 // The rig and run figures travel in the checkpoint's loading arrays, in this fixed order.
 void pack_run_state(const RunState& r, const System& s, CheckpointData& d) {
@@ -134,18 +173,23 @@ CheckpointData capture(const System& s, const RunState& r, const RunChecks& chec
   CheckpointData d = checkpoint_of(s);
   d.config_hash = config_hash;
   pack_run_state(r, s, d);
-  d.run_state_json = checks.save();
+  d.run_state_json = run_state_json(checks, r);
   return d;
 }
 
 RunChecks make_checks(const Config& c, const System& s, const RunState& st) {
+  // The energy of a 10^-6 strain of the bond modulus over the elements' volume: below it a kinetic
+  // energy is no sign of a blow-up (an unloaded specimen's round-off is far below).
+  double volume = 0;
+  for (double r : s.elements.radius) volume += 4.0 / 3.0 * M_PI * r * r * r;
   return RunChecks(s, {.quasi_static_limit = c.get_real("checks.quasi_static_limit"),
                        .escape_margin = c.get_real("checks.escape_margin"),
-                       .quasi_static_from = st.rig.ramp_time});
+                       .quasi_static_from = st.rig.ramp_time,
+                       .energy_floor = 0.5 * c.get_real("bonds.modulus") * 1e-12 * volume});
 }
 
 RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunState& st, RunChecks& checks,
-                    bool resumed);
+                    const CurveSoFar* resumed);
 
 }  // namespace
 
@@ -163,10 +207,11 @@ CheckpointData checkpoint_of(const System& s) {
 
 RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  // Before the assembly: a periodic cell is never a tensile specimen, whatever its size.
+  config.require(config.get_string("specimen.shape") != "periodic", "specimen.shape",
+                 "a tensile run needs an open specimen (dogbone, cylinder or box); periodic cells are for `demcp elastic`");
   Assembly a = build_assembly(config);
   System& s = a.system;
-  config.require(a.geometry.shape != SpecimenShape::periodic, "specimen.shape",
-                 "a tensile run needs an open specimen (dogbone, cylinder or box); periodic cells are for `demcp elastic`");
   double r_max = 0;
   for (double r : s.elements.radius) r_max = std::max(r_max, r);
   double ramp = config.get_real("loading.ramp_time");
@@ -177,19 +222,23 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   st.floaters_removed = a.floaters_removed;
   st.critical_dt = a.critical_dt;
   evaluate_forces(s, true);
-  const double max_strain = config.get_real("loading.max_strain");
   st.max_steps = config.get_int("loading.max_steps");
-  // Without a step limit, stop at three times the steps the grips need to reach max_strain.
-  if (st.max_steps <= 0)
-    st.max_steps = static_cast<std::int64_t>(
-        std::ceil(3.0 * (max_strain * st.rig.grip_gap0 / (2.0 * st.rig.velocity) + 0.5 * ramp) / s.dt));
+  if (st.max_steps <= 0) {
+    const StepBudget budget = step_budget({.max_strain = config.get_real("loading.max_strain"),
+                                           .grip_gap0 = st.rig.grip_gap0,
+                                           .velocity = st.rig.velocity,
+                                           .ramp_time = ramp,
+                                           .dt = s.dt});
+    if (budget.steps == 0 && opt.max_steps <= 0) throw InputError(budget.problem);
+    st.max_steps = budget.steps;
+  }
   fs::create_directories(opt.out_dir);
   write_file_atomically(opt.out_dir / "config.yaml", to_yaml(config));
   if (a.timestep_above_critical)
     std::cerr << "demcp: warning: dynamics.timestep " << s.dt << " s is above the critical time step "
               << st.critical_dt << " s (allowed by dynamics.allow_unstable_timestep); expect a blow-up\n";
   RunChecks checks = make_checks(config, s, st);
-  return run_loop(config, opt, s, st, checks, false);
+  return run_loop(config, opt, s, st, checks, nullptr);
 }
 
 RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
@@ -202,9 +251,15 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   const auto latest = rotation.latest();
   if (!latest) throw InputError("--resume " + dir.string() + ": no checkpoint in " + (dir / "checkpoint").string());
   CheckpointData d = read_checkpoint(*latest);
+  const std::string source = "checkpoint '" + latest->string() + "'";
   if (d.config_hash != config_hash(config))
-    throw InputError("checkpoint '" + latest->string() + "': it was written with a different configuration than " +
-                     config_path.string() + " (edited since?)");
+    throw InputError(source + ": it was written with a different configuration than " + config_path.string() +
+                     " (edited since?)");
+  const ResumeMarks marks = resume_marks(d.run_state_json, source);
+  if (!marks.finished.empty())
+    throw InputError("--resume " + dir.string() + ": the run is complete (" + marks.finished + " at step " +
+                     std::to_string(d.step) + "); there is nothing to continue. Start a new run to test further (e.g. "
+                     "with a larger loading.max_strain or a lower loading.fracture_drop)");
   System s;
   s.model = model_from_config(config);
   s.elements = std::move(d.elements);
@@ -216,24 +271,47 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   s.counters = d.counters;
   RunState st;
   unpack_run_state(d, latest->string(), st, s);
+  const std::int64_t max_steps = opt.max_steps > 0 ? opt.max_steps : st.max_steps;
+  if (max_steps <= 0)
+    throw InputError("--resume " + dir.string() + ": the run has no step limit of its own (" +
+                     "loading.velocity is 0 or its budget could not be computed); give --max-steps");
+  if (static_cast<std::int64_t>(s.step) >= max_steps) {
+    // Idempotent: a second resume with the same limit finds the run where the first left it.
+    std::cout << "demcp: nothing to do: the run in " << dir.string() << " is at step " << s.step
+              << ", its step limit is " << max_steps << "; give a larger --max-steps to continue it\n";
+    return {s.step, 0.0, false, stop_reason_name(StopReason::step_limit)};
+  }
+  // The rows the resume keeps must be those the checkpoint was written after: otherwise the CSV (or the
+  // config and checkpoints) came from another run.
+  const CurveSoFar curve = read_curve_so_far(dir / "stress_strain.csv", csv_columns.size(),
+                                             kept_output_step(s.step, config.get_int("output.record_every")));
+  if (curve.digest.value() != marks.csv_digest)
+    throw InputError("--resume " + dir.string() + ": " + (dir / "stress_strain.csv").string() +
+                     " does not belong to " + latest->string() + " (its rows up to step " + std::to_string(s.step) +
+                     " differ from those the run had written when it saved that checkpoint): the folder mixes "
+                     "files of two runs");
+  st.csv_digest = curve.digest;
   build_adjacency(s);
   RunOptions o = opt;
   o.out_dir = dir;
   RunChecks checks = make_checks(config, s, st);
-  checks.restore(d.run_state_json, "checkpoint '" + latest->string() + "'");
-  return run_loop(config, o, s, st, checks, true);
+  checks.restore(d.run_state_json, source);
+  return run_loop(config, o, s, st, checks, &curve);
 }
 
 namespace {
 
 RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunState& st, RunChecks& checks,
-                    bool resumed) {
+                    const CurveSoFar* resumed) {
   const auto t_start = std::chrono::steady_clock::now();
   std::ostream& log = std::cout;
   const TensileRig& rig = st.rig;
   const double max_strain = config.get_real("loading.max_strain");
   const double drop = config.get_real("loading.fracture_drop");
   const std::int64_t max_steps = opt.max_steps > 0 ? opt.max_steps : st.max_steps;
+  // A limit the user gave ends the run as asked; the run's own budget running out does not.
+  const bool limit_given = opt.max_steps > 0 || config.get_int("loading.max_steps") > 0;
+  const double floor = fracture_floor(config.get_real("bonds.modulus"));
   const auto record_every = config.get_int("output.record_every");
   const auto vtk_every = config.get_int("output.vtk_every");
   const auto progress_every = config.get_int("output.progress_every");
@@ -243,31 +321,28 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   CheckpointRotation checkpoints(opt.out_dir / "checkpoint", static_cast<std::size_t>(config.get_int("checkpoint.keep")));
 
   const auto step0 = static_cast<std::int64_t>(s.step);
-  CsvWriter csv = resumed ? CsvWriter::reopen(opt.out_dir / "stress_strain.csv", csv_columns, step0)
+  // A resume keeps the rows and frames of the record and frame schedules up to the checkpoint: a stop
+  // off a schedule wrote one more at its last step, which the uninterrupted run does not have.
+  CsvWriter csv = resumed ? CsvWriter::reopen(opt.out_dir / "stress_strain.csv", csv_columns,
+                                              static_cast<std::int64_t>(kept_output_step(s.step, record_every)))
                           : CsvWriter(opt.out_dir / "stress_strain.csv", csv_columns);
   std::optional<PvdSeries> series;
   if (vtk) {
-    if (resumed) series.emplace(PvdSeries::reopen(opt.out_dir / "vtk" / "series.pvd", step0));
-    else series.emplace(opt.out_dir / "vtk" / "series.pvd");
+    if (resumed) {
+      const std::uint64_t kept = kept_output_step(s.step, vtk_every);
+      series.emplace(PvdSeries::reopen(opt.out_dir / "vtk" / "series.pvd", static_cast<std::int64_t>(kept)));
+      remove_frames_after(series->frame_path(0).parent_path(), kept);
+    } else {
+      series.emplace(opt.out_dir / "vtk" / "series.pvd");
+    }
   }
 
   std::vector<double> strains, stresses;
   double peak = 0;
   if (resumed) {
-    // The curve so far, from the rows kept in the CSV.
-    std::ifstream in(opt.out_dir / "stress_strain.csv");
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      std::vector<double> row;
-      std::stringstream ls(line);
-      std::string cell;
-      while (std::getline(ls, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
-      if (row.size() < 5) continue;
-      strains.push_back(row[2]);
-      stresses.push_back(row[4]);
-      peak = std::max(peak, row[4]);
-    }
+    strains = resumed->strain;
+    stresses = resumed->stress;
+    for (double v : stresses) peak = std::max(peak, v);
   }
 
   const int threads = omp_get_max_threads();
@@ -300,13 +375,19 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
                           ke, ratio, static_cast<double>(c.broken_tension), static_cast<double>(c.broken_shear),
                           static_cast<double>(c.failed_permanently), static_cast<double>(c.created)};
     csv.row(row);
+    if (s.step % static_cast<std::uint64_t>(record_every) == 0) st.csv_digest.add(row);
     checks.at_record(s, ratio, std::cerr);
+    checks.check_bounds(s, r.strain * rig.gauge0, r.grip_strain * rig.grip_gap0, rig.grip_gap0);
     strains.push_back(r.strain);
     stresses.push_back(r.stress);
     peak = std::max(peak, r.stress);
     return r;
   };
-  auto checkpoint = [&]() { checkpoints.write(s.step, capture(s, st, checks, hash)); };
+  std::optional<std::uint64_t> checkpoint_step;
+  auto checkpoint = [&]() {
+    checkpoints.write(s.step, capture(s, st, checks, hash));
+    checkpoint_step = s.step;
+  };
 
   ProgressLine progress(static_cast<double>(s.elements.size()), stdout_is_terminal(), opt.quiet, log);
   if (!resumed) {
@@ -314,16 +395,22 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
     write_vtk_frame();
   }
   TensileReading last{};
+  std::optional<StopReason> stop;
   const auto t_loop = std::chrono::steady_clock::now();
   while (static_cast<std::int64_t>(s.step) < max_steps) {
     const bool on_record = (s.step + 1) % static_cast<std::uint64_t>(record_every) == 0;
     drive_grips(s, rig);  // loading stage, then the time step (dynamics/step.cpp)
     step(s, on_record);
+    checks.add_grip_work(grip_power(s, rig) * s.dt);
     if (on_record) {
       last = record();
-      if (last.strain >= max_strain || last.grip_strain >= max_strain) break;
-      if (peak > 0 && last.stress < drop * peak && strains.size() > 2) {
+      if (last.strain >= max_strain || last.grip_strain >= max_strain) {
+        stop = StopReason::strain_limit;
+        break;
+      }
+      if (fracture_seen(last.stress, peak, drop, floor, strains.size())) {
         fractured = true;
+        stop = StopReason::fractured;
         break;
       }
     }
@@ -346,9 +433,21 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   }
   progress.finish();
   const double loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop).count();
-  if (s.step % static_cast<std::uint64_t>(record_every) != 0) record();
+  if (!stop) stop = limit_given ? StopReason::step_limit : StopReason::step_budget;
+  if (*stop != StopReason::step_limit) st.finished = *stop;
+  // The checkpoint before the last record: a record off the schedule must not enter the state a
+  // resume continues from (the uninterrupted run has no record there).
+  if (checkpoint_step != s.step || st.finished) checkpoint();
+  if (s.step % static_cast<std::uint64_t>(record_every) != 0) last = record();
   if (vtk_every == 0 || s.step % static_cast<std::uint64_t>(vtk_every) != 0) write_vtk_frame();
-  if (checkpoint_every <= 0 || s.step % static_cast<std::uint64_t>(checkpoint_every) != 0) checkpoint();
+  if (*stop == StopReason::step_budget) {
+    if (!(last.strain >= max_strain || last.grip_strain >= max_strain))
+      throw NumericalError("numerical failure at step " + std::to_string(s.step) + ": the run's budget of " +
+                           std::to_string(max_steps) + " steps (three times what the grips need) ran out before " +
+                           "loading.max_strain was reached (strain " + std::to_string(last.strain) + ", grip strain " +
+                           std::to_string(last.grip_strain) + ")");
+    stop = StopReason::strain_limit;
+  }
   const CurveMetrics m = compute_curve_metrics(strains, stresses, drop);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   const double steps_per_s = loop_s > 0 ? static_cast<double>(s.step - static_cast<std::uint64_t>(step0)) / loop_s : 0.0;
@@ -366,8 +465,11 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   j["yield_stress_0p2_Pa"] = m.yield_stress ? nlohmann::json(*m.yield_stress) : nlohmann::json(nullptr);
   j["ultimate_stress_Pa"] = json_number_or_null(m.ultimate_stress);
   j["strain_at_ultimate"] = json_number_or_null(m.strain_at_ultimate);
-  j["strain_at_fracture"] = m.strain_at_fracture ? nlohmann::json(*m.strain_at_fracture) : nlohmann::json(nullptr);
+  // A drop the run did not stop at (below the floor, or in a last record off the schedule) is no fracture.
+  j["strain_at_fracture"] =
+      fractured && m.strain_at_fracture ? nlohmann::json(*m.strain_at_fracture) : nlohmann::json(nullptr);
   j["fractured"] = fractured;
+  j["stop_reason"] = stop_reason_name(*stop);
   j["final_strain"] = strains.back();
   j["bonds_broken_tension"] = s.counters.broken_tension;
   j["bonds_broken_shear"] = s.counters.broken_shear;
@@ -393,11 +495,14 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   if (!opt.quiet) {
     log << "  done: " << s.step << " steps in " << wall << " s, "
         << format_rate(steps_per_s * static_cast<double>(s.elements.size())) << " el-steps/s; "
-        << (fractured ? "fractured" : "reached the strain limit") << "\n"
+        << (fractured                               ? std::string("fractured")
+            : *stop == StopReason::strain_limit ? std::string("reached the strain limit")
+                                                : "stopped at the step limit (" + std::to_string(max_steps) + ")")
+        << "\n"
         << "  E = " << m.youngs_modulus / 1e9 << " GPa, ultimate " << m.ultimate_stress / 1e6 << " MPa at strain "
         << m.strain_at_ultimate << "\n";
   }
-  return {s.step, wall, fractured};
+  return {s.step, wall, fractured, stop_reason_name(*stop)};
 }
 
 }  // namespace

@@ -29,6 +29,7 @@ struct RunOutcome {
   std::uint64_t steps = 0;
   double wall_s = 0;
   bool fractured = false;
+  std::string stop_reason;  // summary.json's stop_reason
 };
 
 // Runs the test, writing config.yaml, stress_strain.csv, vtk/series.pvd, summary.json and
@@ -37,9 +38,12 @@ struct RunOutcome {
 RunOutcome run_tensile_test(const Config& config, const RunOptions& options);
 
 // `demcp run --resume DIR`: continues the run in DIR from its latest checkpoint with the resolved
-// config DIR/config.yaml, appending to its CSV and VTU series (rows and frames after the checkpoint
-// are dropped first, so none is duplicated or missing). The result is bit-identical to a run that
-// was never interrupted.
+// config DIR/config.yaml, appending to its CSV and VTU series (rows and frames after the checkpoint,
+// and the extra last row and frame of a stop off their schedules, are dropped first, so none is
+// duplicated or missing). The result is bit-identical to a run that was never interrupted, whatever
+// step it stopped at. Already at the step limit: prints that there is nothing to do and changes
+// nothing. Throws InputError (exit 2) for a complete run (fractured, strain limit, budget), a folder
+// whose stress_strain.csv does not belong to its checkpoint, or a run without a step limit.
 RunOutcome resume_tensile_test(const std::filesystem::path& dir, const RunOptions& options);
 
 // The System's elements, bonds, cell, clock and counters as checkpoint data: all of a checkpoint but

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// Scratch folders and file reading for the run-outcome and resume tests.
+#pragma once
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace demcp::test {
+
+inline std::filesystem::path scratch_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("demcp_" + name + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+inline nlohmann::json json_file(const std::filesystem::path& p) { return nlohmann::json::parse(file_text(p)); }
+
+// Every file under `dir`, by its path relative to it, with its bytes.
+inline std::map<std::string, std::string> folder_bytes(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& f : std::filesystem::recursive_directory_iterator(dir))
+    if (f.is_regular_file()) files[std::filesystem::relative(f.path(), dir).string()] = file_text(f.path());
+  return files;
+}
+
+// The CSV's data lines (without the header).
+inline std::vector<std::string> csv_rows(const std::string& csv) {
+  std::vector<std::string> rows;
+  std::size_t begin = csv.find('\n');
+  while (begin != std::string::npos && begin + 1 < csv.size()) {
+    const std::size_t end = csv.find('\n', begin + 1);
+    rows.push_back(csv.substr(begin + 1, end - begin - 1));
+    begin = end;
+  }
+  return rows;
+}
+
+// A cylinder of about 700 elements that fractures after about 1 200 steps at the default 5 m/s.
+inline const std::string small_run =
+    " --quiet --threads 1 --set specimen.shape=cylinder --set specimen.gauge_diameter=3e-3"
+    " --set specimen.gauge_length=6e-3 --set output.record_every=20 --set output.vtk_every=100 --set output.plot=false";
+
+}  // namespace demcp::test

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+// How `demcp run` ends (README, exit codes): 0 only when the run did what was asked and says which
+// (summary.json stop_reason); 2 before the run for a configuration whose step budget cannot be
+// computed or that never loads the specimen; 3 for a run that blows up, naming the step and what.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "../support/cli.hpp"
+#include "run_files.hpp"
+
+namespace fs = std::filesystem;
+using demcp::test::file_text;
+using demcp::test::json_file;
+using demcp::test::run_demcp;
+using demcp::test::small_run;
+
+TEST(RunOutcome, GripsThatNeverMoveWithoutAStepLimitAreExitTwoBeforeTheRun) {
+  const fs::path d = demcp::test::scratch_dir("outcome_still");
+  const auto r = run_demcp("run" + small_run + " --set loading.velocity=0 --out " + (d / "run").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("loading.velocity is 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--max-steps"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "run"));
+}
+
+TEST(RunOutcome, AStepBudgetBeyondTheLimitIsExitTwoNamingTheKeys) {
+  // Inside every key's range, but three times the steps to max_strain are more than 1e10 (or overflow).
+  const fs::path d = demcp::test::scratch_dir("outcome_budget");
+  for (const std::string set : {"dynamics.safety_factor=1e-12", "loading.max_strain=1e300", "loading.ramp_time=1e300",
+                                 "loading.velocity=1e-300"}) {
+    const fs::path out = d / set.substr(0, set.find('='));
+    const auto r = run_demcp("run" + small_run + " --set " + set + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << set << "\n" << r.output;
+    EXPECT_NE(r.output.find("steps, not 1 to 1e+10"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(set.substr(0, set.find('='))), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(RunOutcome, AnUnloadedSpecimenBoundedByMaxStepsIsNeitherFracturedNorAtItsStrainLimit) {
+  const fs::path d = demcp::test::scratch_dir("outcome_unloaded");
+  const auto r = run_demcp("run" + small_run + " --set loading.velocity=0 --max-steps 3000 --out " + (d / "run").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = json_file(d / "run" / "summary.json");
+  EXPECT_FALSE(j["fractured"].get<bool>());
+  EXPECT_EQ(j["stop_reason"], "step_limit");
+  EXPECT_TRUE(j["strain_at_fracture"].is_null());
+  EXPECT_EQ(j["steps"], 3000);
+  EXPECT_EQ(j["grip_work_J"], 0.0);  // the grips stood still
+}
+
+TEST(RunOutcome, EveryEndSaysWhichItIs) {
+  const fs::path d = demcp::test::scratch_dir("outcome_reasons");
+  const auto limited = run_demcp("run" + small_run + " --max-steps 150 --out " + (d / "limited").string());
+  ASSERT_EQ(limited.code, 0) << limited.output;
+  EXPECT_EQ(json_file(d / "limited" / "summary.json")["stop_reason"], "step_limit");
+  const auto quiet_free = run_demcp("run" + small_run.substr(8) + " --max-steps 150 --out " + (d / "told").string());
+  EXPECT_NE(quiet_free.output.find("stopped at the step limit (150)"), std::string::npos) << quiet_free.output;
+  const auto strained = run_demcp("run" + small_run + " --set loading.max_strain=2e-4 --out " + (d / "strained").string());
+  ASSERT_EQ(strained.code, 0) << strained.output;
+  const auto s = json_file(d / "strained" / "summary.json");
+  EXPECT_EQ(s["stop_reason"], "strain_limit");
+  EXPECT_FALSE(s["fractured"].get<bool>());
+  // The last row: extensometer or grip strain at 2e-4 or beyond.
+  const auto rows = demcp::test::csv_rows(file_text(d / "strained" / "stress_strain.csv"));
+  ASSERT_FALSE(rows.empty());
+  std::stringstream last(rows.back());
+  std::string step, time, strain, grip;
+  std::getline(last, step, ',');
+  std::getline(last, time, ',');
+  std::getline(last, strain, ',');
+  std::getline(last, grip, ',');
+  EXPECT_GE(std::max(std::stod(strain), std::stod(grip)), 2e-4) << rows.back();
+  const auto broke = run_demcp("run" + small_run + " --out " + (d / "broke").string());
+  ASSERT_EQ(broke.code, 0) << broke.output;
+  const auto b = json_file(d / "broke" / "summary.json");
+  EXPECT_EQ(b["stop_reason"], "fractured");
+  EXPECT_TRUE(b["fractured"].get<bool>());
+  EXPECT_FALSE(b["strain_at_fracture"].is_null());
+  EXPECT_GT(b["grip_work_J"].get<double>(), 0.0);  // the grips pulled
+}
+
+namespace {
+double critical_step(const fs::path& dir) {
+  const auto probe = run_demcp("run" + small_run + " --max-steps 1 --out " + (dir / "probe").string());
+  EXPECT_EQ(probe.code, 0) << probe.output;
+  return json_file(dir / "probe" / "summary.json")["critical_dt_s"].get<double>();
+}
+}  // namespace
+
+TEST(RunOutcome, ABlowUpIsExitThreeNamingTheStepAndWhatWentWrong) {
+  // Above the critical step the central-difference integrator is unstable (THEORY.md §8 T7): at 1.2
+  // and 1.5 times it the bonds shatter and fling the fragments with energy no grip put in, at 3 times
+  // it the elements fly out of the domain. Today each of these ended with exit 0 and a summary.
+  const fs::path d = demcp::test::scratch_dir("outcome_blowup");
+  const double critical = critical_step(d);
+  ASSERT_GT(critical, 0);
+  for (const auto& [factor, what] : {std::pair{1.2, "kinetic energy"}, std::pair{1.5, "kinetic energy"},
+                                     std::pair{3.0, "left the domain"}}) {
+    char dt[64];
+    std::snprintf(dt, sizeof dt, "%.17g", factor * critical);
+    const fs::path out = d / fs::path(dt).filename();
+    const auto r = run_demcp("run" + small_run + " --max-steps 2000 --set dynamics.allow_unstable_timestep=true" +
+                             " --set dynamics.timestep=" + dt + " --out " + out.string());
+    EXPECT_EQ(r.code, 3) << factor << "\n" << r.output;
+    EXPECT_NE(r.output.find("numerical failure at step "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(what), std::string::npos) << r.output;
+    // What was written stays valid: whole rows under the header.
+    const std::string csv = file_text(out / "stress_strain.csv");
+    const auto columns = std::count(csv.begin(), csv.begin() + static_cast<long>(csv.find('\n')), ',');
+    for (const auto& row : demcp::test::csv_rows(csv)) EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns);
+  }
+}
+
+TEST(RunOutcome, AStableRunAtTheCriticalStepIsNoBlowUp) {
+  // The bounds leave physical runs alone, also at the stability limit (safety factor 1) and for a
+  // brittle specimen that breaks apart.
+  const fs::path d = demcp::test::scratch_dir("outcome_stable");
+  for (const std::string& set : {std::string(" --set dynamics.safety_factor=1"),
+                                 std::string(" --set bonds.reform=false --set loading.fracture_drop=0.02")}) {
+    const fs::path out = d / std::to_string(set.size());
+    const auto r = run_demcp("run" + small_run + set + " --out " + out.string());
+    EXPECT_EQ(r.code, 0) << set << "\n" << r.output;
+    EXPECT_EQ(json_file(out / "summary.json")["stop_reason"], "fractured") << set;
+  }
+}
