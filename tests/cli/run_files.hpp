@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/cli.hpp"
+
 namespace demcp::test {
 
 inline std::filesystem::path scratch_dir(const std::string& name) {
@@ -43,6 +45,13 @@ inline std::vector<std::string> csv_rows(const std::string& csv) {
     begin = end;
   }
   return rows;
+}
+
+// The demcp binary with `args`, killed after `seconds` (exit 124): a run that should stop at once must
+// not hang the suite when it does not.
+inline Result run_demcp_within(int seconds, const std::string& args) {
+  const char* exe = std::getenv("DEMCP_BINARY") ? std::getenv("DEMCP_BINARY") : DEMCP_TEST_BINARY;
+  return run_shell("timeout " + std::to_string(seconds) + " " + exe + " " + args);
 }
 
 // A cylinder of about 700 elements that fractures after about 1 200 steps at the default 5 m/s.

@@ -204,8 +204,7 @@ TEST(Property, RandomValidConfigsEndAsTheExitCodesPromise) {
     const fs::path out = dir / ("run" + std::to_string(t));
     std::string args = "run --quiet --threads 1 --max-steps " + std::to_string(max_steps) + " --out " + out.string();
     for (const auto& s : d.sets) args += " --set '" + s + "'";
-    const auto exe = std::getenv("DEMCP_BINARY") ? std::getenv("DEMCP_BINARY") : DEMCP_TEST_BINARY;
-    const auto r = demcp::test::run_shell("timeout 60 " + std::string(exe) + " " + args);
+    const auto r = demcp::test::run_demcp_within(60, args);
     const std::string tail = r.output.substr(r.output.size() > 600 ? r.output.size() - 600 : 0);
     EXPECT_TRUE(r.code == 0 || r.code == 2 || r.code == 3) << "exit " << r.code << ": demcp " << args << "\n" << tail;
     if (r.code < 0 || r.code > 3) continue;
@@ -219,7 +218,8 @@ TEST(Property, RandomValidConfigsEndAsTheExitCodesPromise) {
       const auto at = r.output.find("numerical failure at step ");
       EXPECT_NE(at, std::string::npos) << "demcp " << args << "\n" << tail;
       // Which bound stopped it, to judge that it was a blow-up.
-      if (at != std::string::npos) std::printf("run %d: %s\n", t, r.output.substr(at, r.output.find('\n', at) - at).c_str());
+      if (at != std::string::npos)
+        std::printf("run %d: %s\n  demcp %s\n", t, r.output.substr(at, r.output.find('\n', at) - at).c_str(), args.c_str());
     }
     fs::remove_all(out);
   }

@@ -32,7 +32,7 @@ TEST(RunOutcome, AStepBudgetBeyondTheLimitIsExitTwoNamingTheKeys) {
   for (const std::string set : {"dynamics.safety_factor=1e-12", "loading.max_strain=1e300", "loading.ramp_time=1e300",
                                  "loading.velocity=1e-300"}) {
     const fs::path out = d / set.substr(0, set.find('='));
-    const auto r = run_demcp("run" + small_run + " --set " + set + " --out " + out.string());
+    const auto r = demcp::test::run_demcp_within(30, "run" + small_run + " --set " + set + " --out " + out.string());
     EXPECT_EQ(r.code, 2) << set << "\n" << r.output;
     EXPECT_NE(r.output.find("steps, not 1 to 1e+10"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(set.substr(0, set.find('='))), std::string::npos) << r.output;
