@@ -37,7 +37,6 @@ void RunChecks::at_record(const System& s, double ratio, std::ostream& warn) {
 
   escaped_ = count_escaped(s.elements.x, s.elements.motion, box_, margin_);
   escaped_max_ = std::max(escaped_max_, escaped_);
-  escaped_far_ = blow_up_margin_ > margin_ ? count_escaped(s.elements.x, s.elements.motion, box_, blow_up_margin_) : escaped_;
   if (escaped_ > 0 && !escape_first_step_) {
     escape_first_step_ = s.step;
     warn_once(warn, fmt::format("step {}: {} free element(s) left the domain (more than {:.3g} m outside the "
@@ -83,8 +82,11 @@ double free_kinetic_energy(const System& s) {
 
 void RunChecks::check_bounds(const System& s, double extensometer_elongation, double grip_elongation,
                              double grip_gap0) const {
+  // The grips carry the specimen's ends out of its initial box: the margin grows with their elongation.
+  const std::size_t far = count_escaped(s.elements.x, s.elements.motion, box_,
+                                        blow_up_margin_ + std::max(grip_elongation, 0.0));
   const std::string why = blow_up({.elements = s.elements.size(),
-                                   .escaped = escaped_far_,
+                                   .escaped = far,
                                    .kinetic_energy_free = free_kinetic_energy(s),
                                    .grip_work = grip_work_,
                                    .energy_floor = settings_.energy_floor,

@@ -39,8 +39,9 @@ struct BlowUpInputs {
 // Bounds no physical state of a tensile test crosses (a run that crosses one has blown up: a time step
 // above the stable one, an unstable model). Why the record crosses one, or empty:
 // - more than blow_up_escaped_fraction of the elements out of the domain, farther than
-//   blow_up_escape_margin of the specimen's largest extent from its initial box (or
-//   checks.escape_margin, if larger: a small warning margin must not make a fast run a blow-up);
+//   blow_up_escape_margin of the specimen's largest extent (or checks.escape_margin, if larger: a
+//   small warning margin must not make a fast run a blow-up) plus the grips' elongation from its
+//   initial box;
 // - the free elements' kinetic energy above blow_up_energy_factor times the grips' work plus the floor:
 //   the grips are the only source of energy (bonds, contacts and the many-body term are conservative,
 //   damping and bond failure only take energy away), so outside a blow-up it stays below the work;
@@ -95,7 +96,7 @@ class RunChecks {
   double ratio_max_ = 0;
   std::uint64_t ratio_exceeded_records_ = 0;
   std::optional<std::uint64_t> ratio_first_step_, escape_first_step_, separation_step_;
-  std::size_t escaped_ = 0, escaped_max_ = 0, escaped_far_ = 0;
+  std::size_t escaped_ = 0, escaped_max_ = 0;
   Pieces last_{};
   std::size_t pieces_max_ = 0;
   std::vector<std::string> warnings_;
