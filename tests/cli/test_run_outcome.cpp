@@ -84,6 +84,10 @@ TEST(RunOutcome, EveryEndSaysWhichItIs) {
 }
 
 namespace {
+demcp::test::Result run_demcp_within_small(const std::string& options, const fs::path& out) {
+  return demcp::test::run_demcp_within(60, "run" + small_run + options + " --out " + out.string());
+}
+
 double critical_step(const fs::path& dir) {
   const auto probe = run_demcp("run" + small_run + " --max-steps 1 --out " + (dir / "probe").string());
   EXPECT_EQ(probe.code, 0) << probe.output;
@@ -113,6 +117,25 @@ TEST(RunOutcome, ABlowUpIsExitThreeNamingTheStepAndWhatWentWrong) {
     const auto columns = std::count(csv.begin(), csv.begin() + static_cast<long>(csv.find('\n')), ',');
     for (const auto& row : demcp::test::csv_rows(csv)) EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns);
   }
+}
+
+TEST(RunOutcome, ViscousDampingBeyondItsExplicitLimitIsExitTwo) {
+  // The mid-step velocity is scaled by 1 - c dt each step: from c dt = 2 on it grows (exit 2 before
+  // the run); at c dt = 1.5, inside that limit but beyond what the bonds' stiffness leaves at half the
+  // critical step (c dt < 2 - (omega dt)^2 / 2), the run blows up and says so (exit 3).
+  const fs::path d = demcp::test::scratch_dir("outcome_viscous");
+  const double dt = 0.5 * critical_step(d);  // the default safety factor
+  ASSERT_GT(dt, 0);
+  char c[64];
+  std::snprintf(c, sizeof c, "%.17g", 2.05 / dt);
+  const auto refused = run_demcp_within_small(" --max-steps 400 --set dynamics.viscous_damping=" + std::string(c), d / "refused");
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("dynamics.viscous_damping"), std::string::npos) << refused.output;
+  EXPECT_FALSE(fs::exists(d / "refused"));
+  std::snprintf(c, sizeof c, "%.17g", 1.5 / dt);
+  const auto unstable = run_demcp_within_small(" --max-steps 400 --set dynamics.viscous_damping=" + std::string(c), d / "unstable");
+  EXPECT_EQ(unstable.code, 3) << unstable.output;
+  EXPECT_NE(unstable.output.find("the run blew up"), std::string::npos) << unstable.output;
 }
 
 TEST(RunOutcome, AStableRunAtTheCriticalStepIsNoBlowUp) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "demcp/analysis/curve_metrics.hpp"
@@ -222,6 +223,14 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   st.floaters_removed = a.floaters_removed;
   st.critical_dt = a.critical_dt;
   evaluate_forces(s, true);
+  // Viscous damping is integrated explicitly: the mid-step velocity is scaled by 1 - c dt per step,
+  // which grows without bound from c dt = 2 on, whatever the bonds; below it their stiffness narrows
+  // the stable range further (c dt < 2 - (omega dt)^2 / 2 for a linear mode), which the blow-up
+  // bounds catch.
+  const double viscous = config.get_real("dynamics.viscous_damping");
+  config.require(viscous * s.dt < 2.0, "dynamics.viscous_damping",
+                 fmt::format("{:g} 1/s times the time step {:g} s is {:g}: the explicit damping is stable only below 2",
+                             viscous, s.dt, viscous * s.dt));
   st.max_steps = config.get_int("loading.max_steps");
   if (st.max_steps <= 0) {
     const StepBudget budget = step_budget({.max_strain = config.get_real("loading.max_strain"),
