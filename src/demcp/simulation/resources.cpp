@@ -101,10 +101,10 @@ std::size_t bytes_per_bond(bool manybody) {
                              item(b.tensile_strength) + item(b.shear_strength) + item(b.rest_length) +
                              item(b.branch_prev) + item(b.fs) + item(b.mt) + item(b.mb) + item(b.slip) +
                              item(b.times_reformed) + item(b.state) + item(b.force_j) + item(b.torque_i) +
-                             item(b.failing) + 2 * item(s.adjacency.entries) + item(s.visit_stamp);
-  // The many-body term keeps four vectors and a slot per bond end.
-  const std::size_t term = 2 * (item(s.manybody.X_ref) + item(s.manybody.X_active) + item(s.manybody.x) +
-                                item(s.manybody.f) + item(s.manybody.slot));
+                             item(b.failing) + item(b.ref_branch) + 2 * item(s.adjacency.entries) + item(s.visit_stamp);
+  // The many-body term keeps three vectors and a slot per bond end.
+  const std::size_t term =
+      2 * (item(s.manybody.X_active) + item(s.manybody.x) + item(s.manybody.f) + item(s.manybody.slot));
   return stores + (manybody ? term : 0);
 }
 
