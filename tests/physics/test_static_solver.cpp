@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -52,6 +53,27 @@ System disordered_fcc(int cells) {
   return s;
 }
 
+// The default material's simple cubic lattice with spheroid anisotropy in a grain at Bunge Euler
+// angles (30, 40, 70)°: the bonds' shear stiffness depends on their direction in the crystal frame, so
+// an affine strain leaves every element balanced in force but not in moment, and the lattice relaxes
+// by rotating its elements alone.
+System rotated_anisotropic_lattice() {
+  return build_assembly(probe_config(default_config({"packing.type=sc", "specimen.shape=periodic",
+                                                     "anisotropy.type=spheroid", "grains.orientation=fixed",
+                                                     "grains.euler_deg=[30, 40, 70]"})))
+      .system;
+}
+
+// Largest unbalanced force or moment (as M/R) of a free element over the mean bond force: the test's
+// own measure of rest, so that the reference below does not rest on the engine's.
+double largest_unbalance(const System& s) {
+  double worst = 0, bond_force = 0;
+  for (std::size_t e = 0; e < s.elements.size(); ++e)
+    worst = std::max({worst, s.elements.force[e].norm(), s.elements.torque[e].norm() / s.elements.radius[e]});
+  for (std::size_t b = 0; b < s.bonds.size(); ++b) bond_force += s.bonds.force_j[b].norm();
+  return worst / (bond_force / static_cast<double>(s.bonds.size()));
+}
+
 StiffnessMeasurement probe_on_threads(const System& s, int threads) {
   const int before = omp_get_max_threads();
   omp_set_num_threads(threads);
@@ -86,6 +108,38 @@ TEST(StaticSolver, ReachesTheEquilibriumOfDampedDynamics) {
     EXPECT_GT(relaxation, 1e-3 * s_dyn.norm());  // the non-affine part is really there
     EXPECT_LT((s_cg - s_dyn).norm(), 1e-6 * s_dyn.norm())
         << "component " << component << ": " << steps << " steps against " << r.iterations << " iterations";
+  }
+}
+
+TEST(StaticSolver, RelaxesRotationsOfALatticeBalancedInForce) {
+  // Reference: the relaxed stresses at ±h of damped dynamics (equal local time steps), run until no
+  // element carries more than 1e-10 of the mean bond force or moment; C_J from their central difference.
+  const System reference = rotated_anisotropic_lattice();
+  ASSERT_EQ(reference.elements.size(), 64u);
+  const StiffnessMeasurement m = measure_stiffness(reference, ProbeSettings{});
+  EXPECT_LT(m.worst_residual, ProbeSettings{}.relax_tolerance);
+  constexpr double h = 1e-5;
+  for (int J = 0; J < 6; ++J) {
+    Vec6 relaxed[2];
+    for (int side = 0; side < 2; ++side) {
+      System dyn = strained(reference, J, side == 0 ? h : -h);
+      scale_inertia_to_timestep(dyn, dyn.dt, 0.5);
+      int steps = 0;
+      while (largest_unbalance(dyn) > 1e-10 && steps < 200000) {
+        for (int n = 0; n < 100; ++n) step(dyn, false);
+        steps += 100;
+      }
+      ASSERT_LT(largest_unbalance(dyn), 1e-10) << "damped dynamics did not relax component " << J;
+      const Mat3 sigma = love_weber_stress(dyn);
+      relaxed[side] << sigma(0, 0), sigma(1, 1), sigma(2, 2), sigma(1, 2), sigma(0, 2), sigma(0, 1);
+    }
+    const Vec6 column = (relaxed[0] - relaxed[1]) / (2 * h);
+    // The relaxation is there (measured: C55 and C66 fall by 12 % and 10 %) and the probe finds it.
+    if (J == 4 || J == 5) {
+      EXPECT_LT(column(J), 0.95 * m.C_unrelaxed(J, J)) << "C" << J + 1 << J + 1;
+    }
+    EXPECT_LT((m.C.col(J) - column).norm(), 1e-3 * column.norm())
+        << "column " << J << ": probe C_JJ " << m.C(J, J) << " Pa, damped dynamics " << column(J) << " Pa";
   }
 }
 

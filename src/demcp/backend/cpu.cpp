@@ -173,7 +173,7 @@ void measure_balance(System& s) {
   Vec3 bottom = Vec3::Zero(), top = Vec3::Zero();
   for (std::size_t el = 0; el < e.size(); ++el) {
     if (e.motion[el] == Motion::free) {
-      unbalanced += e.force[el].norm();
+      unbalanced += unbalanced_magnitude(e.force[el], e.torque[el], e.radius[el]);
       ++free_count;
     } else if (e.motion[el] == Motion::grip_bottom) {
       bottom += e.force[el];

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The System: a Model plus the State it acts on (elements, bonds, cell, clock, counters).
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -14,12 +15,20 @@
 namespace demcp {
 
 
+// What an element's unbalanced resultant counts in the quasi-static measure: the norm of the force
+// and the moment in force units, (F, M/R) with R the element's radius (the tangential force at its
+// surface that carries the moment). Without the moment, an element balanced in force but not in
+// moment (a rotated anisotropic lattice after an affine strain) would count as at rest.
+inline double unbalanced_magnitude(const Vec3& force, const Vec3& torque, double radius) {
+  return std::sqrt(force.squaredNorm() + torque.squaredNorm() / (radius * radius));
+}
+
 // Measurements of the last measured force evaluation (evaluate_forces or step with measure set), for
 // the grips and the quasi-static check; an evaluation without measure leaves them as they were.
 struct StepMeasures {
   Vec3 grip_force_bottom = Vec3::Zero();  // resultant force on the bottom-grip elements (N)
   Vec3 grip_force_top = Vec3::Zero();
-  double mean_unbalanced_force = 0;  // over free elements (N)
+  double mean_unbalanced_force = 0;  // over free elements, of unbalanced_magnitude (N)
   double mean_bond_force = 0;        // over intact bonds (N)
 
   // The quasi-static measure (MODEL.md §6): mean unbalanced force over mean bond force.

@@ -140,14 +140,18 @@ void project_out(const std::vector<DofVector>& basis, DofVector& w) {
 double residual_ratio(const DofVector& r, const HessianProduct& A, double bond_force) {
   const std::vector<std::uint32_t>& free = A.free();
   if (free.empty() || !(bond_force > 0)) return 0.0;
+  const auto unscaled = [&](Eigen::Index first) {
+    Vec3 v;
+    for (int c = 0; c < 3; ++c) {
+      const double sc = A.scale()(first + c);
+      v(c) = sc > 0 ? r(first + c) / sc : 0.0;
+    }
+    return v;
+  };
   double sum = 0;
   for (std::size_t k = 0; k < free.size(); ++k) {
-    Vec3 f;
-    for (int c = 0; c < 3; ++c) {
-      const double sc = A.scale()(6 * k + c);
-      f(c) = sc > 0 ? r(6 * k + c) / sc : 0.0;
-    }
-    sum += f.norm();
+    const auto at = static_cast<Eigen::Index>(6 * k);
+    sum += unbalanced_magnitude(unscaled(at), unscaled(at + 3), A.reference().elements.radius[free[k]]);
   }
   return sum / static_cast<double>(free.size()) / bond_force;
 }

@@ -34,6 +34,7 @@ class HessianProduct {
 
   const std::vector<std::uint32_t>& free() const { return free_; }
   const DofVector& scale() const { return scale_; }
+  const System& reference() const { return reference_; }
   Eigen::Index size() const { return scale_.size(); }
 
   void apply(const DofVector& v, DofVector& out);
@@ -69,13 +70,15 @@ struct ConjugateGradientResult {
 };
 
 // Solves A y = r by conjugate gradient from y = 0 in the rigid modes' complement, until the mean
-// unbalanced force of the residual over `bond_force` is below `tolerance` or after `max_iterations`;
-// stops early on a direction without curvature (a mechanism, or an unstable mode). On return r is the
-// residual r - A y.
+// unbalanced force and moment of the residual (residual_ratio) over `bond_force` is below
+// `tolerance` or after `max_iterations`; stops early on a direction without curvature (a mechanism,
+// or an unstable mode). On return r is the residual r - A y.
 ConjugateGradientResult conjugate_gradient(HessianProduct& A, const std::vector<DofVector>& rigid, DofVector& r,
                                            DofVector& y, double bond_force, double tolerance, int max_iterations);
 
-// Mean unbalanced force / mean bond force of a residual r = S f in the scaled coordinates.
+// Mean unbalanced force / mean bond force of a residual r = S (f, t) in the scaled coordinates; an
+// element's unbalanced force counts its moment as M/R (unbalanced_magnitude, dynamics/system.hpp), as
+// the run's quasi-static measure does.
 double residual_ratio(const DofVector& r, const HessianProduct& A, double bond_force);
 
 struct StaticSettings {
