@@ -179,8 +179,9 @@ int main(int argc, char** argv) {
       const fs::path out = command_output_dir(elastic_args, "elastic");
       const ElasticReport r = elastic_report(c, check_stability_flag);
       write_file_atomically(out / "stiffness.json", stiffness_json(r));
-      std::cout << "C11 " << r.crystal.C11 / 1e9 << " GPa, C12 " << r.crystal.C12 / 1e9 << " GPa, C44 "
-                << r.crystal.C44 / 1e9 << " GPa (crystal frame), Zener " << r.crystal.zener << ", K "
+      std::cout << "C11 " << r.headline.C11 / 1e9 << " GPa, C12 " << r.headline.C12 / 1e9 << " GPa, C44 "
+                << r.headline.C44 / 1e9 << " GPa (" << (r.crystal_frame ? "crystal" : "sample") << " frame), Zener "
+                << r.headline.zener << ", K "
                 << r.iso.K / 1e9 << " GPa, G " << r.iso.G / 1e9 << " GPa; " << (out / "stiffness.json").string() << "\n";
       if (r.stability)
         std::cout << (stable(r) ? "STABLE" : "UNSTABLE") << ": Hessian eigenvalues " << r.stability->lambda_min

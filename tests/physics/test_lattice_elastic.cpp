@@ -5,8 +5,13 @@
 #include <gtest/gtest.h>
 
 #include "../support/systems.hpp"
+#include "demcp/crystal/orientation.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/loading/elastic_probe.hpp"
+#include "demcp/simulation/assembly.hpp"
+#include "demcp/simulation/calibration.hpp"
+
+#include <nlohmann/json.hpp>
 
 using namespace demcp;
 
@@ -76,4 +81,32 @@ TEST(LatticeElastic, T15_StressOfFccUnderUniaxialStrain) {
   for (int k = 0; k < 200; ++k) step(plus, false);
   const Mat3 relaxed = love_weber_stress(plus);
   EXPECT_NEAR(relaxed(1, 1), 2.0e-5, 1e-9);
+}
+
+// `demcp elastic`'s headline constants (stiffness.json) are taken in the crystal frame only where the
+// model has one. An FCC lattice of isotropic bonds is cubic in the sample frame, whatever grain 0's
+// (random) orientation: affine and exact (Bravais), C11 = 2(k_n + k_s)/a, C12 = (k_n − k_s)/a,
+// C44 = (k_n + k_s)/a, so C11 = 2 C44 and C12/C44 = (κ − 1)/(κ + 1) with κ = k_n/k_s = 2.5.
+TEST(LatticeElastic, HeadlineFrameOfDemcpElastic) {
+  const ElasticReport fcc = elastic_report(default_config({"packing.type=fcc", "specimen.shape=periodic"}));
+  const nlohmann::json j = nlohmann::json::parse(stiffness_json(fcc));
+  const double C11 = j.at("C11_Pa").get<double>(), C12 = j.at("C12_Pa").get<double>(), C44 = j.at("C44_Pa").get<double>();
+  EXPECT_EQ(j.value("frame", ""), "sample");
+  EXPECT_NEAR(C11, fcc.C_sample(0, 0), 1e-9 * C11);
+  EXPECT_NEAR(C11 / C44, 2.0, 1e-6);
+  EXPECT_NEAR(C12 / C44, 1.5 / 3.5, 1e-6);
+  EXPECT_LT(j.at("cubic_residual").get<double>(), 1e-6);
+  // Two grains: no single crystal frame either.
+  const ElasticReport poly = elastic_report(
+      default_config({"packing.type=fcc", "specimen.shape=periodic", "grains.count=2", "anisotropy.type=spheroid"}));
+  EXPECT_FALSE(poly.crystal_frame);
+  EXPECT_EQ(poly.headline.C11, fit_cubic(poly.C_sample).C11);
+  // One grain with a direction law: the crystal frame, grain 0's.
+  const Config rotated = default_config({"packing.type=sc", "specimen.shape=periodic", "anisotropy.type=spheroid",
+                                         "grains.orientation=fixed", "grains.euler_deg=[30, 40, 70]"});
+  const ElasticReport sc = elastic_report(rotated);
+  EXPECT_TRUE(sc.crystal_frame);
+  EXPECT_EQ(nlohmann::json::parse(stiffness_json(sc)).value("frame", ""), "crystal");
+  const Mat3 g = build_assembly(probe_config(rotated)).system.model.grain_g[0];
+  EXPECT_EQ(sc.headline.C11, fit_cubic(rotate_voigt_stiffness(sc.C_sample, g)).C11);
 }

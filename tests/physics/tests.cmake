@@ -1,4 +1,4 @@
-demcp_add_test(test_lattice_elastic SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_lattice_elastic.cpp LIBS demcp_loading
+demcp_add_test(test_lattice_elastic SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_lattice_elastic.cpp LIBS demcp_simulation
   LABEL physics)
 demcp_add_test(test_dogbone_modulus SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_dogbone_modulus.cpp LIBS demcp_simulation
   LABEL long)

@@ -9,6 +9,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -50,6 +51,14 @@ ProbeSettings probe_settings(const Config& config) {
   return p;
 }
 
+bool has_crystal_frame(const Model& model) {
+  const auto anisotropic = [](const DirectionLaw& law) { return !std::holds_alternative<IsotropicDirection>(law); };
+  const ManyBodyModel& term = model.manybody;
+  const bool cubic_term =
+      term.type == ManyBodyType::local_strain && (term.dC11 != 0 || term.dC12 != 0 || term.dC44 != 0);
+  return model.grain_g.size() == 1 && (anisotropic(model.normal_law) || anisotropic(model.shear_law) || cubic_term);
+}
+
 ElasticReport measure_elastic(const System& reference, const ProbeSettings& settings) {
   if (!reference.cell.periodic)
     throw InputError("key 'specimen.shape': the elastic probe needs a periodic cell (specimen.shape: periodic)");
@@ -60,6 +69,8 @@ ElasticReport measure_elastic(const System& reference, const ProbeSettings& sett
   r.C_unrelaxed = m.C_unrelaxed;
   // g maps sample-frame vectors to crystal-frame ones, so the crystal-frame tensor is C rotated by g.
   r.crystal = fit_cubic(rotate_voigt_stiffness(m.C, g));
+  r.crystal_frame = has_crystal_frame(reference.model);
+  r.headline = r.crystal_frame ? r.crystal : fit_cubic(m.C);
   r.iso = isotropic_projection(m.C);
   r.asymmetry = m.asymmetry;
   r.relax_iterations = m.max_iterations_used;
@@ -109,12 +120,13 @@ nlohmann::json stability_json(const std::optional<StabilityReport>& r) {
 std::string stiffness_json(const ElasticReport& r) {
   const nlohmann::json j = {
       {"C_voigt_Pa", matrix_json(r.C_sample)},
-      {"C11_Pa", r.crystal.C11},
-      {"C12_Pa", r.crystal.C12},
-      {"C44_Pa", r.crystal.C44},
-      {"zener", json_number_or_null(r.crystal.zener)},
+      {"C11_Pa", r.headline.C11},
+      {"C12_Pa", r.headline.C12},
+      {"C44_Pa", r.headline.C44},
+      {"zener", json_number_or_null(r.headline.zener)},
+      {"frame", r.crystal_frame ? "crystal" : "sample"},
       {"asymmetry", r.asymmetry},
-      {"cubic_residual", r.crystal.residual},
+      {"cubic_residual", r.headline.residual},
       {"K_Pa", r.iso.K},
       {"G_Pa", r.iso.G},
       {"C_unrelaxed_voigt_Pa", matrix_json(r.C_unrelaxed)},

@@ -26,6 +26,10 @@ struct ElasticReport {
   Mat6 C_sample;     // relaxed, symmetrised, sample frame (Pa)
   Mat6 C_unrelaxed;  // the probe's affine (Born) part, sample frame (Pa)
   CubicFit crystal;  // cubic fit of C_sample rotated into grain 0's crystal frame
+  // The constants `demcp elastic` reports (stiffness.json's C11_Pa ... cubic_residual): `crystal`
+  // where the model defines a crystal frame (has_crystal_frame), else the cubic fit of C_sample.
+  bool crystal_frame;
+  CubicFit headline;
   Isotropic iso;     // isotropic projection of C_sample (polycrystals)
   double asymmetry;  // ||C - C^T|| / ||C|| before symmetrisation
   int relax_iterations;   // most conjugate-gradient iterations over the 6 strain components
@@ -46,6 +50,12 @@ Config probe_config(const Config& config);
 // The probe settings of the elastic.* keys.
 ProbeSettings probe_settings(const Config& config);
 
+// Whether the model's elastic response has a crystal frame: a single grain whose orientation the
+// bonds or the many-body term see (a direction-dependent stiffness law, or a cubic ΔC). Otherwise
+// (isotropic laws, or several grains) grain 0's orientation is an arbitrary rotation, and constants
+// in its frame mean nothing: a lattice's cubic axes are the sample's.
+bool has_crystal_frame(const Model& model);
+
 // C of a periodic system at rest by the probe; `reference` is not changed.
 ElasticReport measure_elastic(const System& reference, const ProbeSettings& settings);
 
@@ -58,8 +68,8 @@ ElasticReport elastic_report(const Config& config, bool check_stability = false)
 // and no relaxation of the probe met negative curvature.
 bool stable(const ElasticReport& report);
 
-// stiffness.json (INTERFACE.md): C_voigt_Pa, C11_Pa, C12_Pa, C44_Pa, zener, asymmetry,
-// cubic_residual, K_Pa, G_Pa, plus relax_iterations, elements, bonds, born_min_eigenvalue_Pa and, when
+// stiffness.json: C_voigt_Pa, C11_Pa, C12_Pa, C44_Pa, zener, cubic_residual (the headline
+// constants) and frame ("crystal" or "sample": where they are taken), asymmetry, K_Pa, G_Pa, plus relax_iterations, elements, bonds, born_min_eigenvalue_Pa and, when
 // checked, stability (Hessian extremes and the verdict).
 std::string stiffness_json(const ElasticReport& report);
 
