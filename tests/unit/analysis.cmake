@@ -6,3 +6,5 @@ demcp_add_test(test_integrity SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_in
   LIBS demcp_analysis)
 demcp_add_test(test_localisation SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_localisation.cpp
   LIBS demcp_analysis)
+demcp_add_test(test_curve_metrics_run SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_curve_metrics_run.cpp
+  LIBS demcp_simulation)

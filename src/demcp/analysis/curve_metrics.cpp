@@ -32,23 +32,25 @@ UltimatePoint ultimate(std::span<const double> strain, std::span<const double> s
   return {stress[peak], strain[peak], peak};
 }
 
-double youngs_modulus_below(std::span<const double> strain, std::span<const double> stress, double limit) {
+double youngs_modulus_below(std::span<const double> strain, std::span<const double> stress, double limit,
+                            std::size_t first) {
   check_lengths(strain, stress);
   const UltimatePoint peak = ultimate(strain, stress);
   if (stress.empty()) return nan;
-  std::size_t n = 0;
-  while (n < peak.index && stress[n] <= limit) ++n;
-  if (n < 3) return nan;
+  std::size_t end = first;
+  while (end < peak.index && stress[end] <= limit) ++end;
+  if (end < first + 3) return nan;
+  const auto n = static_cast<double>(end - first);
   double mean_e = 0.0, mean_s = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = first; i < end; ++i) {
     mean_e += strain[i];
     mean_s += stress[i];
   }
-  mean_e /= static_cast<double>(n);
-  mean_s /= static_cast<double>(n);
+  mean_e /= n;
+  mean_s /= n;
   // Centred sums: no cancellation from the (possibly large) means.
   double see = 0.0, ses = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = first; i < end; ++i) {
     see += (strain[i] - mean_e) * (strain[i] - mean_e);
     ses += (strain[i] - mean_e) * (stress[i] - mean_s);
   }
@@ -92,7 +94,7 @@ std::optional<double> strain_at_fracture(std::span<const double> strain,
 
 CurveMetrics compute_curve_metrics(std::span<const double> strain, std::span<const double> stress,
                                    double drop_fraction, double fit_upto_fraction_of_peak,
-                                   double offset) {
+                                   double offset, std::size_t fit_from) {
   const UltimatePoint peak = ultimate(strain, stress);
   CurveMetrics m{};
   // A curve that hardens far past its yield (peak several times the yield stress) puts
@@ -101,14 +103,14 @@ CurveMetrics compute_curve_metrics(std::span<const double> strain, std::span<con
   // refitted until the window stops changing. The iterations are capped for safety.
   const double peak_limit = fit_upto_fraction_of_peak * peak.stress;
   double limit = peak_limit;
-  m.youngs_modulus = youngs_modulus_below(strain, stress, limit);
+  m.youngs_modulus = youngs_modulus_below(strain, stress, limit, fit_from);
   m.yield_stress = offset_yield(strain, stress, m.youngs_modulus, offset);
   // No offset yield at all: either the curve never yields (it breaks first), or the window reached so
   // far into a linear hardening range that the fitted slope is at or below the hardening slope. Only
   // the second makes the slope jump when the window is halved (a metal's E/H is about 100; the
   // curvature of an elastic start changes the slope by tens of per cent), so halve while it doubles.
   for (int k = 0; k < 32 && !m.yield_stress; ++k) {
-    const double E = youngs_modulus_below(strain, stress, 0.5 * limit);
+    const double E = youngs_modulus_below(strain, stress, 0.5 * limit, fit_from);
     if (!(E > 2 * m.youngs_modulus)) break;  // also when too few samples are left (NaN)
     limit *= 0.5;
     m.youngs_modulus = E;
@@ -117,7 +119,7 @@ CurveMetrics compute_curve_metrics(std::span<const double> strain, std::span<con
   for (int k = 0; k < 32 && m.yield_stress; ++k) {
     const double next = std::min(peak_limit, yield_window_fraction * *m.yield_stress);
     if (next == limit) break;
-    const double E = youngs_modulus_below(strain, stress, next);
+    const double E = youngs_modulus_below(strain, stress, next, fit_from);
     if (std::isnan(E)) break;  // too few samples below it: keep the last fit
     limit = next;
     m.youngs_modulus = E;

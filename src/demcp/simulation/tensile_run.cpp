@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -10,6 +11,8 @@
 #include <iostream>
 #include <sstream>
 #include <nlohmann/json.hpp>
+
+#include <fmt/format.h>
 
 #include "demcp/analysis/curve_metrics.hpp"
 #include "demcp/backend/cpu.hpp"
@@ -251,7 +254,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
     else series.emplace(opt.out_dir / "vtk" / "series.pvd");
   }
 
-  std::vector<double> strains, stresses;
+  std::vector<double> times, strains, stresses;
   double peak = 0;
   if (resumed) {
     // The curve so far, from the rows kept in the CSV.
@@ -264,6 +267,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
       std::string cell;
       while (std::getline(ls, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
       if (row.size() < 5) continue;
+      times.push_back(row[1]);
       strains.push_back(row[2]);
       stresses.push_back(row[4]);
       peak = std::max(peak, row[4]);
@@ -301,6 +305,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
                           static_cast<double>(c.failed_permanently), static_cast<double>(c.created)};
     csv.row(row);
     checks.at_record(s, ratio, std::cerr);
+    times.push_back(s.time);
     strains.push_back(r.strain);
     stresses.push_back(r.stress);
     peak = std::max(peak, r.stress);
@@ -349,7 +354,9 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   if (s.step % static_cast<std::uint64_t>(record_every) != 0) record();
   if (vtk_every == 0 || s.step % static_cast<std::uint64_t>(vtk_every) != 0) write_vtk_frame();
   if (checkpoint_every <= 0 || s.step % static_cast<std::uint64_t>(checkpoint_every) != 0) checkpoint();
-  const CurveMetrics m = compute_curve_metrics(strains, stresses, drop);
+  // E from the records after the start-up ramp only (curve_metrics.hpp).
+  const auto after_ramp = static_cast<std::size_t>(std::lower_bound(times.begin(), times.end(), rig.ramp_time) - times.begin());
+  const CurveMetrics m = compute_curve_metrics(strains, stresses, drop, 0.3, 0.002, after_ramp);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   const double steps_per_s = loop_s > 0 ? static_cast<double>(s.step - static_cast<std::uint64_t>(step0)) / loop_s : 0.0;
   nlohmann::json j;
@@ -394,7 +401,9 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
     log << "  done: " << s.step << " steps in " << wall << " s, "
         << format_rate(steps_per_s * static_cast<double>(s.elements.size())) << " el-steps/s; "
         << (fractured ? "fractured" : "reached the strain limit") << "\n"
-        << "  E = " << m.youngs_modulus / 1e9 << " GPa, ultimate " << m.ultimate_stress / 1e6 << " MPa at strain "
+        << "  E = " << (std::isnan(m.youngs_modulus) ? std::string("n/a (too few records after the start-up ramp)")
+                                                      : fmt::format("{:g} GPa", m.youngs_modulus / 1e9))
+        << ", ultimate " << m.ultimate_stress / 1e6 << " MPa at strain "
         << m.strain_at_ultimate << "\n";
   }
   return {s.step, wall, fractured};

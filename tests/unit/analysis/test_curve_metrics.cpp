@@ -132,6 +132,62 @@ TEST(CurveMetrics, ModulusWindow) {
   EXPECT_TRUE(std::isnan(youngs_modulus(two, two)));
 }
 
+// A tensile test whose grips accelerate over a half-cosine ramp of duration T (loading/tensile.hpp):
+// strain ε(t) = ε̇ (t/2 − T/(2π) sin(πt/T)) during the ramp, ε(T) + ε̇ (t − T) after it; the stress
+// carries the inertia of the accelerating specimen, σ = Eε + σ_a sin(πt/T) during the ramp (the
+// acceleration's profile), then Eε up to a kink and a hardening line. After the ramp the curve is the
+// elastic line: E is fitted there exactly, the fit over the ramp is far off, and a test that ends in
+// its ramp has no E.
+struct RampedCurve {
+  std::vector<double> time, strain, stress;
+  std::size_t after_ramp = 0;  // first sample with t >= T
+};
+// Samples every 1e-7 s up to sample `last`; the ramp ends at sample 100.
+RampedCurve ramped_curve(int last) {
+  constexpr int ramp_samples = 100;
+  constexpr double dt = 1e-7, T = ramp_samples * dt, rate = 100.0, sigma_a = 60e6, kink = 2e-3;  // s, s, 1/s, Pa
+  RampedCurve c;
+  for (int k = 0; k <= last; ++k) {
+    const double t = k * dt;
+    const bool ramp = k < ramp_samples;
+    const double eps = ramp ? rate * (0.5 * t - T / (2 * M_PI) * std::sin(M_PI * t / T)) : rate * (t - 0.5 * T);
+    const double elastic = eps <= kink ? E * eps : E * kink + H * (eps - kink);
+    c.time.push_back(t);
+    c.strain.push_back(eps);
+    c.stress.push_back(elastic + (ramp ? sigma_a * std::sin(M_PI * t / T) : 0.0));
+    if (ramp) c.after_ramp = c.time.size();
+  }
+  return c;
+}
+
+TEST(CurveMetrics, ModulusIsFittedAfterTheStartUpRamp) {
+  const RampedCurve c = ramped_curve(2000);  // to 2 % strain
+  ASSERT_GT(c.after_ramp, 0u);
+  const CurveMetrics m = compute_curve_metrics(c.strain, c.stress, 0.5, 0.3, 0.002, c.after_ramp);
+  EXPECT_NEAR(m.youngs_modulus, E, 1e-9 * E);
+  // Offset line E(ε − 0.002) meets the hardening line σ_k + H(ε − ε_k) at ε* (as in the bilinear case).
+  const double eps_y = (E * 2e-3 - H * 2e-3 + 0.002 * E) / (E - H);
+  ASSERT_TRUE(m.yield_stress.has_value());
+  EXPECT_NEAR(*m.yield_stress, E * (eps_y - 0.002), 1e-6 * E * eps_y);
+  // From the first sample, the ramp's inertia is in the fit: E off by far more than round-off
+  // (measured: 0.68 E).
+  const CurveMetrics from_start = compute_curve_metrics(c.strain, c.stress, 0.5);
+  EXPECT_GT(std::abs(from_start.youngs_modulus / E - 1), 0.1);
+}
+
+TEST(CurveMetrics, RunEndingInItsRampHasNoModulus) {
+  const RampedCurve c = ramped_curve(80);  // stops before the ramp ends
+  ASSERT_EQ(c.after_ramp, c.time.size());
+  const CurveMetrics m = compute_curve_metrics(c.strain, c.stress, 0.5, 0.3, 0.002, c.after_ramp);
+  EXPECT_TRUE(std::isnan(m.youngs_modulus));
+  EXPECT_FALSE(m.yield_stress.has_value());
+  EXPECT_GT(m.ultimate_stress, 0.0);  // the other metrics stay
+  // Two samples after the ramp are not a fit either.
+  const RampedCurve two = ramped_curve(101);
+  ASSERT_EQ(two.time.size(), two.after_ramp + 2);
+  EXPECT_TRUE(std::isnan(compute_curve_metrics(two.strain, two.stress, 0.5, 0.3, 0.002, two.after_ramp).youngs_modulus));
+}
+
 TEST(CurveMetrics, MismatchedLengthsThrow) {
   const std::vector<double> a = {0.0, 1.0, 2.0}, b = {0.0, 1.0};
   EXPECT_THROW(compute_curve_metrics(a, b, 0.5), std::invalid_argument);
