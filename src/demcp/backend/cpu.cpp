@@ -266,11 +266,24 @@ void collect_rewiring_pairs(System& s) {
   sort_pairs(s.new_pairs);
 }
 
+namespace {
+double element_kinetic_energy(const Elements& e, std::size_t el) {
+  return 0.5 * (e.v[el].squaredNorm() / e.inv_mass[el] + e.omega[el].squaredNorm() / e.inv_inertia[el]);
+}
+}  // namespace
+
 double kinetic_energy(const System& s) {
   const Elements& e = s.elements;
   double k = 0;
+  for (std::size_t el = 0; el < e.size(); ++el) k += element_kinetic_energy(e, el);
+  return k;
+}
+
+double free_kinetic_energy(const System& s) {
+  const Elements& e = s.elements;
+  double k = 0;
   for (std::size_t el = 0; el < e.size(); ++el)
-    k += 0.5 * (e.v[el].squaredNorm() / e.inv_mass[el] + e.omega[el].squaredNorm() / e.inv_inertia[el]);
+    if (e.motion[el] == Motion::free) k += element_kinetic_energy(e, el);
   return k;
 }
 

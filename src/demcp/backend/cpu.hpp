@@ -56,6 +56,9 @@ void collect_rewiring_pairs(System& s);
 // Kinetic energy of all elements, translational and rotational (J), with the inertia the dynamics use
 // (density-scaled when density scaling is on).
 double kinetic_energy(const System& s);
+// The same over the free elements only: the specimen's own motion, without the grips' prescribed one
+// (which is there even when the specimen is at rest).
+double free_kinetic_energy(const System& s);
 // Elastic energy stored in all intact bonds (J).
 double bond_energy(const System& s);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "demcp/backend/cpu.hpp"
+#include "demcp/bonds/contact.hpp"
 #include "demcp/bonds/events.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/bonds/parallel_bond.hpp"
@@ -39,45 +40,86 @@ void step(System& s, bool measure) {
   apply_bond_events(s);          // 8. break, reform or fail for good; harden
   if (s.model.bond.rewiring && (s.step + 1) % static_cast<std::uint64_t>(s.model.bond.rewiring_interval) == 0) {
     cpu::collect_rewiring_pairs(s);  // 9. unbonded pairs within the bonding gap, every rewiring_interval steps
-    create_rewired_bonds(s);         // 10. new stress-free bonds, in pair order
+    const auto first_new = static_cast<std::uint32_t>(s.bonds.size());
+    if (create_rewired_bonds(s) > 0)  // 10. new stress-free bonds, in pair order
+      limit_timestep_to_new_bonds(s, first_new);  // the elements they join are stiffer now
   }
   s.time += s.dt;
   ++s.step;
 }
 
+namespace {
+
+// One bond's stiffness at one of its ends, per axis (the diagonal of its 3×3 stiffness), added to
+// k_tr (N/m) and k_rot (N m/rad). An intact bond adds its springs; with contact on, its normal spring
+// is at least the contact's, which takes over when the bond fails (a failed bond's pair adds the
+// contact alone): a step stable for the bonds stays stable once they break and the pairs touch.
+void add_bond_stiffness(const System& s, std::uint32_t b, std::uint32_t el, Vec3& k_tr, Vec3& k_rot) {
+  const Elements& e = s.elements;
+  const Bonds& B = s.bonds;
+  const bool intact = B.state[b] == BondState::intact;
+  const bool contact = s.model.contact.enabled;
+  if (!intact && !contact) return;
+  const Vec3 branch = bond_branch(s, b);
+  const double l = branch.norm();
+  const Vec3 n = branch / l;
+  const Vec3 n2 = n.cwiseProduct(n);
+  if (!intact) {
+    k_tr += contact_stiffness(s.model.contact.modulus, e.radius[B.i[b]], e.radius[B.j[b]]) * n2;
+    return;
+  }
+  const double mf = s.model.bond.moment_factor;
+  const Vec3 t2 = Vec3::Ones() - n2;
+  const BondSection sec = bond_section(bond_radius(s, b));
+  double kn = B.kn[b] * sec.area;
+  const double ks = B.ks[b] * sec.area;
+  if (contact) kn = std::max(kn, contact_stiffness(s.model.contact.modulus, e.radius[B.i[b]], e.radius[B.j[b]]));
+  const double k_bend = mf * B.kn[b] * sec.inertia, k_twist = mf * B.ks[b] * sec.polar;
+  const double gap = l - e.radius[B.i[b]] - e.radius[B.j[b]];
+  const double arm = e.radius[el] + 0.5 * gap;
+  k_tr += kn * n2 + ks * t2;
+  k_rot += (ks * arm * arm + k_bend) * t2 + k_twist * n2;
+}
+
+// √2 min(√(m/K_tr), √(I/K_rot)) of one element (infinite without stiffness).
+double element_step(const Elements& e, std::size_t el, double kt, double kr) {
+  double dt = INFINITY;
+  if (kt > 0) dt = std::min(dt, std::sqrt(1.0 / (e.inv_mass[el] * kt)));
+  if (kr > 0) dt = std::min(dt, std::sqrt(1.0 / (e.inv_inertia[el] * kr)));
+  return std::sqrt(2.0) * dt;
+}
+
+}  // namespace
+
 double critical_timestep(const System& s) {
   const Elements& e = s.elements;
   const Bonds& B = s.bonds;
-  const double mf = s.model.bond.moment_factor;
   std::vector<Vec3> k_tr(e.size(), Vec3::Zero()), k_rot(e.size(), Vec3::Zero());
-  for (std::uint32_t b = 0; b < B.size(); ++b) {
-    if (B.state[b] != BondState::intact) continue;
-    const Vec3 branch = bond_branch(s, b);
-    const double l = branch.norm();
-    const Vec3 n = branch / l;
-    const Vec3 n2 = n.cwiseProduct(n);
-    const Vec3 t2 = Vec3::Ones() - n2;
-    const BondSection sec = bond_section(bond_radius(s, b));
-    const double kn = B.kn[b] * sec.area, ks = B.ks[b] * sec.area;
-    const double k_bend = mf * B.kn[b] * sec.inertia, k_twist = mf * B.ks[b] * sec.polar;
-    const Vec3 tr = kn * n2 + ks * t2;
-    const double gap = l - e.radius[B.i[b]] - e.radius[B.j[b]];
-    for (std::uint32_t el : {B.i[b], B.j[b]}) {
-      const double arm = e.radius[el] + 0.5 * gap;
-      k_tr[el] += tr;
-      k_rot[el] += (ks * arm * arm + k_bend) * t2 + k_twist * n2;
-    }
-  }
+  for (std::uint32_t b = 0; b < B.size(); ++b)
+    for (std::uint32_t el : {B.i[b], B.j[b]}) add_bond_stiffness(s, b, el, k_tr[el], k_rot[el]);
   std::vector<double> k_manybody(e.size(), 0.0);
   cpu::add_manybody_stiffness(s, k_manybody);
   double dt = INFINITY;
   for (std::size_t el = 0; el < e.size(); ++el) {
     if (e.motion[el] != Motion::free) continue;
-    const double kt = k_tr[el].maxCoeff() + k_manybody[el], kr = k_rot[el].maxCoeff();
-    if (kt > 0) dt = std::min(dt, std::sqrt(1.0 / (e.inv_mass[el] * kt)));
-    if (kr > 0) dt = std::min(dt, std::sqrt(1.0 / (e.inv_inertia[el] * kr)));
+    dt = std::min(dt, element_step(e, el, k_tr[el].maxCoeff() + k_manybody[el], k_rot[el].maxCoeff()));
   }
-  return std::sqrt(2.0) * dt;
+  return dt;
+}
+
+double element_critical_timestep(const System& s, std::uint32_t el) {
+  Vec3 k_tr = Vec3::Zero(), k_rot = Vec3::Zero();
+  const BondAdjacency& adj = s.adjacency;
+  for (std::uint32_t k = adj.offset[el]; k < adj.offset[el + 1]; ++k) add_bond_stiffness(s, adj.entries[k] >> 1, el, k_tr, k_rot);
+  return element_step(s.elements, el, k_tr.maxCoeff(), k_rot.maxCoeff());
+}
+
+void limit_timestep_to_new_bonds(System& s, std::uint32_t first_new_bond) {
+  if (!(s.dt_fraction > 0)) return;
+  const Bonds& B = s.bonds;
+  for (std::uint32_t b = first_new_bond; b < B.size(); ++b)
+    for (std::uint32_t el : {B.i[b], B.j[b]})
+      if (s.elements.motion[el] == Motion::free) s.dt = std::min(s.dt, s.dt_fraction * element_critical_timestep(s, el));
 }
 
 }  // namespace demcp

@@ -15,6 +15,17 @@ void step(System& s, bool measure);
 // Critical time step estimate from per-element stiffness sums (THEORY.md §6):
 // √2 · min_i min(√(m_i/K_tr,i), √(I_i/K_rot,i)), exact for FCC bonded spheres (T8). K_tr includes
 // the many-body term's bound (cpu::add_manybody_stiffness), so refresh_manybody must be current.
+// With contact on, every bond's normal spring counts at least the contact's stiffness and a failed
+// bond's pair the contact's: the contacts that take over from failed bonds are foreseen, those of
+// pairs never bonded are not.
 double critical_timestep(const System& s);
+
+// The same for one element, from its bonds alone (the many-body term's bound is not included).
+double element_critical_timestep(const System& s, std::uint32_t el);
+
+// After rewiring appended bonds [first_new_bond, size): lowers s.dt to s.dt_fraction times the critical
+// step of each free element they join, where that is smaller (s.dt_fraction 0: no check). Deterministic:
+// bond order, no allocation.
+void limit_timestep_to_new_bonds(System& s, std::uint32_t first_new_bond);
 
 }  // namespace demcp

@@ -71,6 +71,10 @@ struct System {
   BondAdjacency adjacency;
   Cell cell;
   double dt = 0;
+  // The run's time step as a fraction of the critical step at set-up (dynamics.safety_factor, or a fixed
+  // dynamics.timestep over the critical step): rewiring keeps dt at most this fraction of the critical
+  // step of the elements its new bonds stiffen (limit_timestep_to_new_bonds); 0 switches that off.
+  double dt_fraction = 0;
   double time = 0;
   std::uint64_t step = 0;
   BondCounters counters;

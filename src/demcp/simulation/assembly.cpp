@@ -293,16 +293,23 @@ Assembly build_assembly(const Config& c) {
     // Heavier elements where needed so each one's own critical step is target/safety (THEORY.md §6).
     scale_inertia_to_timestep(s, target, safety);
     a.critical_dt = critical_timestep(s);
-    s.dt = target;
+    s.dt = initial_timestep(c, a.critical_dt);
   } else {
     a.timestep_above_critical = dt_user > a.critical_dt;
     c.require(!a.timestep_above_critical || c.get_bool("dynamics.allow_unstable_timestep"), "dynamics.timestep",
               fmt::format("{:g} s is above the critical time step {:g} s; the run would blow up (set "
                           "dynamics.allow_unstable_timestep: true to run it anyway)",
                           dt_user, a.critical_dt));
-    s.dt = dt_user > 0 ? dt_user : safety * a.critical_dt;
+    s.dt = initial_timestep(c, a.critical_dt);
   }
+  s.dt_fraction = a.timestep_above_critical ? 0.0 : s.dt / a.critical_dt;
   return a;
+}
+
+double initial_timestep(const Config& c, double critical_dt) {
+  if (c.get_bool("dynamics.density_scaling")) return c.get_real("dynamics.target_timestep");
+  const double dt_user = c.get_real("dynamics.timestep");
+  return dt_user > 0 ? dt_user : c.get_real("dynamics.safety_factor") * critical_dt;
 }
 
 }  // namespace demcp

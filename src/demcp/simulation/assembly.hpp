@@ -22,6 +22,11 @@ SpecimenGeometry geometry_from_config(const Config& config);
 // Builds the whole assembly; throws InputError for inconsistent keys.
 Assembly build_assembly(const Config& config);
 
+// The time step the run starts with, given the assembly's critical step: dynamics.target_timestep
+// with density scaling, else a fixed dynamics.timestep, else safety_factor × critical_dt. (Rewiring
+// may lower it later: System::dt_fraction.)
+double initial_timestep(const Config& config, double critical_dt);
+
 // A path-valued key, resolved relative to the config file that set it (cwd for --set and defaults).
 std::string resolve_path(const Config& config, const std::string& key);
 

@@ -49,7 +49,7 @@ namespace {
 const std::vector<std::string> csv_columns = {
     "step", "time_s", "strain", "grip_strain", "stress_Pa", "bonds_intact", "bonds_broken_total",
     "bonds_reformed_total", "kinetic_energy_J", "unbalanced_force_ratio", "bonds_broken_tension",
-    "bonds_broken_shear", "bonds_failed_permanently", "bonds_created"};
+    "bonds_broken_shear", "bonds_failed_permanently", "bonds_created", "kinetic_energy_free_J"};
 
 std::size_t intact_bonds(const System& s) {
   std::size_t n = 0;
@@ -219,6 +219,8 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   s.counters = d.counters;
   RunState st;
   unpack_run_state(d, latest->string(), st, s);
+  const double dt0 = initial_timestep(config, st.critical_dt);  // as build_assembly set it
+  s.dt_fraction = dt0 > st.critical_dt ? 0.0 : dt0 / st.critical_dt;
   build_adjacency(s);
   RunOptions o = opt;
   o.out_dir = dir;
@@ -302,7 +304,8 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
                           static_cast<double>(intact_bonds(s)),
                           static_cast<double>(c.broken_tension + c.broken_shear), static_cast<double>(c.reformed),
                           ke, ratio, static_cast<double>(c.broken_tension), static_cast<double>(c.broken_shear),
-                          static_cast<double>(c.failed_permanently), static_cast<double>(c.created)};
+                          static_cast<double>(c.failed_permanently), static_cast<double>(c.created),
+                          cpu::free_kinetic_energy(s)};
     csv.row(row);
     checks.at_record(s, ratio, std::cerr);
     times.push_back(s.time);
@@ -385,7 +388,17 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   j["floaters_removed"] = st.floaters_removed;
   j["critical_dt_s"] = st.critical_dt;
   j["timestep_above_critical"] = s.dt > st.critical_dt;
+  const double dt0 = initial_timestep(config, st.critical_dt);
+  j["dt_initial_s"] = dt0;
   checks.add_to_summary(j);
+  if (s.dt < dt0) {
+    // Rewiring stiffened elements past the initial step's margin (dynamics/step.hpp): said once, here.
+    const std::string note = fmt::format("the time step was lowered from {:g} s to {:g} s: bonds created by rewiring "
+                                         "stiffened elements beyond the initial critical step",
+                                         dt0, s.dt);
+    j["warnings"].push_back(note);
+    if (!opt.quiet) std::cerr << "demcp: warning: " << note << "\n";
+  }
   write_json_atomically(opt.out_dir / "summary.json", j);
 
   if (config.get_bool("output.plot")) {
