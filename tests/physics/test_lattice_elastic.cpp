@@ -90,7 +90,8 @@ TEST(LatticeElastic, T15_StressOfFccUnderUniaxialStrain) {
 TEST(LatticeElastic, HeadlineFrameOfDemcpElastic) {
   const ElasticReport fcc = elastic_report(default_config({"packing.type=fcc", "specimen.shape=periodic"}));
   const nlohmann::json j = nlohmann::json::parse(stiffness_json(fcc));
-  const double C11 = j.at("C11_Pa").get<double>(), C12 = j.at("C12_Pa").get<double>(), C44 = j.at("C44_Pa").get<double>();
+  const double C11 = j.at("C11_Pa").get<double>(), C12 = j.at("C12_Pa").get<double>();
+  const double C44 = j.at("C44_Pa").get<double>();
   EXPECT_EQ(j.value("frame", ""), "sample");
   EXPECT_NEAR(C11, fcc.C_sample(0, 0), 1e-9 * C11);
   EXPECT_NEAR(C11 / C44, 2.0, 1e-6);

@@ -110,7 +110,8 @@ double critical_timestep(const System& s) {
 double element_critical_timestep(const System& s, std::uint32_t el) {
   Vec3 k_tr = Vec3::Zero(), k_rot = Vec3::Zero();
   const BondAdjacency& adj = s.adjacency;
-  for (std::uint32_t k = adj.offset[el]; k < adj.offset[el + 1]; ++k) add_bond_stiffness(s, adj.entries[k] >> 1, el, k_tr, k_rot);
+  for (std::uint32_t k = adj.offset[el]; k < adj.offset[el + 1]; ++k)
+    add_bond_stiffness(s, adj.entries[k] >> 1, el, k_tr, k_rot);
   return element_step(s.elements, el, k_tr.maxCoeff(), k_rot.maxCoeff());
 }
 
@@ -119,7 +120,8 @@ void limit_timestep_to_new_bonds(System& s, std::uint32_t first_new_bond) {
   const Bonds& B = s.bonds;
   for (std::uint32_t b = first_new_bond; b < B.size(); ++b)
     for (std::uint32_t el : {B.i[b], B.j[b]})
-      if (s.elements.motion[el] == Motion::free) s.dt = std::min(s.dt, s.dt_fraction * element_critical_timestep(s, el));
+      if (s.elements.motion[el] == Motion::free)
+        s.dt = std::min(s.dt, s.dt_fraction * element_critical_timestep(s, el));
 }
 
 }  // namespace demcp

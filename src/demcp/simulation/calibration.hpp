@@ -69,8 +69,9 @@ ElasticReport elastic_report(const Config& config, bool check_stability = false)
 bool stable(const ElasticReport& report);
 
 // stiffness.json: C_voigt_Pa, C11_Pa, C12_Pa, C44_Pa, zener, cubic_residual (the headline
-// constants) and frame ("crystal" or "sample": where they are taken), asymmetry, K_Pa, G_Pa, plus relax_iterations, elements, bonds, born_min_eigenvalue_Pa and, when
-// checked, stability (Hessian extremes and the verdict).
+// constants) and frame ("crystal" or "sample": where they are taken), asymmetry, K_Pa, G_Pa, plus
+// relax_iterations, elements, bonds, born_min_eigenvalue_Pa and, when checked, stability (Hessian
+// extremes and the verdict).
 std::string stiffness_json(const ElasticReport& report);
 
 // Affine stiffness (THEORY.md eq. 1.1) of the system's intact bonds as they are: their own directions,

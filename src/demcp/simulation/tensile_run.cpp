@@ -358,7 +358,8 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   if (vtk_every == 0 || s.step % static_cast<std::uint64_t>(vtk_every) != 0) write_vtk_frame();
   if (checkpoint_every <= 0 || s.step % static_cast<std::uint64_t>(checkpoint_every) != 0) checkpoint();
   // E from the records after the start-up ramp only (curve_metrics.hpp).
-  const auto after_ramp = static_cast<std::size_t>(std::lower_bound(times.begin(), times.end(), rig.ramp_time) - times.begin());
+  const auto after_ramp =
+      static_cast<std::size_t>(std::lower_bound(times.begin(), times.end(), rig.ramp_time) - times.begin());
   const CurveMetrics m = compute_curve_metrics(strains, stresses, drop, 0.3, 0.002, after_ramp);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   const double steps_per_s = loop_s > 0 ? static_cast<double>(s.step - static_cast<std::uint64_t>(step0)) / loop_s : 0.0;

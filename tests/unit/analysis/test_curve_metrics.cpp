@@ -185,7 +185,8 @@ TEST(CurveMetrics, RunEndingInItsRampHasNoModulus) {
   // Two samples after the ramp are not a fit either.
   const RampedCurve two = ramped_curve(101);
   ASSERT_EQ(two.time.size(), two.after_ramp + 2);
-  EXPECT_TRUE(std::isnan(compute_curve_metrics(two.strain, two.stress, 0.5, 0.3, 0.002, two.after_ramp).youngs_modulus));
+  const CurveMetrics short_fit = compute_curve_metrics(two.strain, two.stress, 0.5, 0.3, 0.002, two.after_ramp);
+  EXPECT_TRUE(std::isnan(short_fit.youngs_modulus));
 }
 
 TEST(CurveMetrics, MismatchedLengthsThrow) {
