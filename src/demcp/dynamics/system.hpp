@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The System: a Model plus the State it acts on (elements, bonds, cell, clock, counters).
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -14,12 +15,20 @@
 namespace demcp {
 
 
+// What an element's unbalanced resultant counts in the quasi-static measure: the norm of the force
+// and the moment in force units, (F, M/R) with R the element's radius (the tangential force at its
+// surface that carries the moment). Without the moment, an element balanced in force but not in
+// moment (a rotated anisotropic lattice after an affine strain) would count as at rest.
+inline double unbalanced_magnitude(const Vec3& force, const Vec3& torque, double radius) {
+  return std::sqrt(force.squaredNorm() + torque.squaredNorm() / (radius * radius));
+}
+
 // Measurements of the last measured force evaluation (evaluate_forces or step with measure set), for
 // the grips and the quasi-static check; an evaluation without measure leaves them as they were.
 struct StepMeasures {
   Vec3 grip_force_bottom = Vec3::Zero();  // resultant force on the bottom-grip elements (N)
   Vec3 grip_force_top = Vec3::Zero();
-  double mean_unbalanced_force = 0;  // over free elements (N)
+  double mean_unbalanced_force = 0;  // over free elements, of unbalanced_magnitude (N)
   double mean_bond_force = 0;        // over intact bonds (N)
 
   // The quasi-static measure (MODEL.md §6): mean unbalanced force over mean bond force.
@@ -63,6 +72,10 @@ struct System {
   BondAdjacency adjacency;
   Cell cell;
   double dt = 0;
+  // The run's time step as a fraction of the critical step at set-up (dynamics.safety_factor, or a fixed
+  // dynamics.timestep over the critical step): rewiring keeps dt at most this fraction of the critical
+  // step of the elements its new bonds stiffen (limit_timestep_to_new_bonds); 0 switches that off.
+  double dt_fraction = 0;
   double time = 0;
   std::uint64_t step = 0;
   BondCounters counters;

@@ -70,6 +70,7 @@ CurveSoFar read_curve_so_far(const std::filesystem::path& csv, std::size_t colum
                        " values, not " + std::to_string(columns));
     if (!(row[0] <= static_cast<double>(keep_up_to_step))) continue;
     c.digest.add(row);
+    c.time.push_back(row[1]);
     c.strain.push_back(row[2]);
     c.stress.push_back(row[4]);
     ++c.rows;

@@ -32,7 +32,7 @@ class RowDigest {
 void remove_frames_after(const std::filesystem::path& frames_dir, std::uint64_t step);
 
 struct CurveSoFar {
-  std::vector<double> strain, stress;  // the rows' strain and stress_Pa columns
+  std::vector<double> time, strain, stress;  // the rows' time_s, strain and stress_Pa columns
   RowDigest digest;                    // over the rows kept
   std::size_t rows = 0;
 };

@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -42,7 +43,7 @@ namespace {
 const std::vector<std::string> csv_columns = {
     "step", "time_s", "strain", "grip_strain", "stress_Pa", "bonds_intact", "bonds_broken_total",
     "bonds_reformed_total", "kinetic_energy_J", "unbalanced_force_ratio", "bonds_broken_tension",
-    "bonds_broken_shear", "bonds_failed_permanently", "bonds_created"};
+    "bonds_broken_shear", "bonds_failed_permanently", "bonds_created", "kinetic_energy_free_J"};
 
 std::size_t intact_bonds(const System& s) {
   std::size_t n = 0;
@@ -295,6 +296,8 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
                      " differ from those the run had written when it saved that checkpoint): the folder mixes "
                      "files of two runs");
   st.csv_digest = curve.digest;
+  const double dt0 = initial_timestep(config, st.critical_dt);  // as build_assembly set it
+  s.dt_fraction = dt0 > st.critical_dt ? 0.0 : dt0 / st.critical_dt;
   build_adjacency(s);
   RunOptions o = opt;
   o.out_dir = dir;
@@ -341,9 +344,10 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
     }
   }
 
-  std::vector<double> strains, stresses;
+  std::vector<double> times, strains, stresses;
   double peak = 0;
   if (resumed) {
+    times = resumed->time;
     strains = resumed->strain;
     stresses = resumed->stress;
     for (double v : stresses) peak = std::max(peak, v);
@@ -377,11 +381,13 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
                           static_cast<double>(intact_bonds(s)),
                           static_cast<double>(c.broken_tension + c.broken_shear), static_cast<double>(c.reformed),
                           ke, ratio, static_cast<double>(c.broken_tension), static_cast<double>(c.broken_shear),
-                          static_cast<double>(c.failed_permanently), static_cast<double>(c.created)};
+                          static_cast<double>(c.failed_permanently), static_cast<double>(c.created),
+                          cpu::free_kinetic_energy(s)};
     csv.row(row);
     if (s.step % static_cast<std::uint64_t>(record_every) == 0) st.csv_digest.add(row);
     checks.at_record(s, ratio, std::cerr);
     checks.check_bounds(s, r.strain * rig.gauge0, r.grip_strain * rig.grip_gap0, rig.grip_gap0);
+    times.push_back(s.time);
     strains.push_back(r.strain);
     stresses.push_back(r.stress);
     peak = std::max(peak, r.stress);
@@ -452,7 +458,10 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
                            std::to_string(last.grip_strain) + ")");
     stop = StopReason::strain_limit;
   }
-  const CurveMetrics m = compute_curve_metrics(strains, stresses, drop);
+  // E from the records after the start-up ramp only (curve_metrics.hpp).
+  const auto after_ramp =
+      static_cast<std::size_t>(std::lower_bound(times.begin(), times.end(), rig.ramp_time) - times.begin());
+  const CurveMetrics m = compute_curve_metrics(strains, stresses, drop, 0.3, 0.002, after_ramp);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   const double steps_per_s = loop_s > 0 ? static_cast<double>(s.step - static_cast<std::uint64_t>(step0)) / loop_s : 0.0;
   nlohmann::json j;
@@ -484,7 +493,17 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   j["floaters_removed"] = st.floaters_removed;
   j["critical_dt_s"] = st.critical_dt;
   j["timestep_above_critical"] = s.dt > st.critical_dt;
+  const double dt0 = initial_timestep(config, st.critical_dt);
+  j["dt_initial_s"] = dt0;
   checks.add_to_summary(j);
+  if (s.dt < dt0) {
+    // Rewiring stiffened elements past the initial step's margin (dynamics/step.hpp): said once, here.
+    const std::string note = fmt::format("the time step was lowered from {:g} s to {:g} s: bonds created by rewiring "
+                                         "stiffened elements beyond the initial critical step",
+                                         dt0, s.dt);
+    j["warnings"].push_back(note);
+    if (!opt.quiet) std::cerr << "demcp: warning: " << note << "\n";
+  }
   write_json_atomically(opt.out_dir / "summary.json", j);
 
   if (config.get_bool("output.plot")) {
@@ -505,7 +524,9 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
             : *stop == StopReason::strain_limit ? std::string("reached the strain limit")
                                                 : "stopped at the step limit (" + std::to_string(max_steps) + ")")
         << "\n"
-        << "  E = " << m.youngs_modulus / 1e9 << " GPa, ultimate " << m.ultimate_stress / 1e6 << " MPa at strain "
+        << "  E = " << (std::isnan(m.youngs_modulus) ? std::string("n/a (too few records after the start-up ramp)")
+                                                      : fmt::format("{:g} GPa", m.youngs_modulus / 1e9))
+        << ", ultimate " << m.ultimate_stress / 1e6 << " MPa at strain "
         << m.strain_at_ultimate << "\n";
   }
   return {s.step, wall, fractured, stop_reason_name(*stop)};
