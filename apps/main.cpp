@@ -10,6 +10,7 @@
 #include <optional>
 #include <utility>
 
+#include "demcp/backend/threads.hpp"
 #include "demcp/config/config.hpp"
 #include "demcp/io/atomic_file.hpp"
 #include "demcp/simulation/bench.hpp"
@@ -99,6 +100,7 @@ fs::path command_output_dir(const CommonArgs& a, const std::string& fallback) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  threads::make_idle_threads_passive(argv);
   CLI::App app{"demcp: bonded-particle DEM for the deformation and failure of metals"};
   app.set_version_flag("--version", std::string("demcp ") + DEMCP_VERSION);
   app.require_subcommand(1);

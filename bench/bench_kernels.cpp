@@ -12,6 +12,7 @@
 
 #include "demcp/analysis/local_strain.hpp"
 #include "demcp/backend/cpu.hpp"
+#include "demcp/backend/threads.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/bonds/parallel_bond.hpp"
 #include "demcp/dynamics/step.hpp"
@@ -19,20 +20,11 @@
 #include "demcp/packing/packing.hpp"
 #include "demcp/simulation/bench.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace demcp {
 namespace {
 
-void set_threads(int threads) {
-#ifdef _OPENMP
-  omp_set_num_threads(threads);
-#else
-  (void)threads;
-#endif
-}
+void set_threads(int threads) { threads::configure_threads(threads); }
 
 // Packing dominates set-up (minutes at 1e5), so each size is built once per process.
 const BenchProblem& problem(std::size_t elements) {

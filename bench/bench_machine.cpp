@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The machine's limits, for the roofline in docs/performance.md: a STREAM triad (McCalpin) for the
 // memory bandwidth on 1 and 2 threads, and a chain of independent multiply-adds for the FLOP/s peak,
-// as compiled by default (SSE2, no FMA) and with AVX2+FMA and AVX-512 code paths the CPU offers.
+// as compiled by default (SSE2, no FMA) and with AVX2+FMA and AVX-512 code paths the CPU offers;
+// and what one parallel loop costs beyond its work, for the thread policy (backend/threads.hpp).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -92,5 +93,19 @@ void BM_PeakFlops(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_PeakFlops, madd_default)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime();
 BENCHMARK_TEMPLATE(BM_PeakFlops, madd_avx2)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime();
 BENCHMARK_TEMPLATE(BM_PeakFlops, madd_avx512)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime();
+
+// One parallel loop of the back-end's smallest parallel size (4 096 doubles, a multiply each): its
+// time on 2 threads less that on 1 is the fork, wake-up and closing barrier. Run it with
+// OMP_WAIT_POLICY=passive for demcp's wait policy (this executable does not set it) or active.
+void BM_ParallelRegion(benchmark::State& state) {
+  const auto threads = static_cast<int>(state.range(0));
+  std::vector<double> a(4096, 1.0);
+  for (auto _ : state) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] *= 1.0000001;
+    benchmark::DoNotOptimize(a.data());
+  }
+}
+BENCHMARK(BM_ParallelRegion)->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime();
 
 }  // namespace

@@ -5,3 +5,6 @@ add_dependencies(test_cli demcp)
 # demcp fields and the plotting scripts (plot_cross_section.py, plot_paper_figures.py) on a small run.
 demcp_add_test(test_fields SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_fields.cpp LIBS demcp_io LABEL cli)
 add_dependencies(test_fields demcp)
+# Idle threads sleep: the CPU time of `demcp bench` on 2 threads against 1 (a few seconds).
+demcp_add_test(test_threads_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_threads_cli.cpp LABEL cli)
+add_dependencies(test_threads_cli demcp)

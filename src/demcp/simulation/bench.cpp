@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "demcp/backend/cpu.hpp"
+#include "demcp/backend/threads.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/neighbor/pair_search.hpp"
@@ -17,9 +18,6 @@
 #include "demcp/packing/specimen.hpp"
 #include "demcp/simulation/assembly.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace demcp {
 
@@ -106,17 +104,13 @@ std::size_t system_bytes(const System& s) {
 }
 
 BenchResult run_bench(const BenchOptions& opts) {
-#ifdef _OPENMP
-  if (opts.threads > 0) omp_set_num_threads(opts.threads);
-  const int threads = omp_get_max_threads();
-#else
-  const int threads = 1;
-#endif
+  threads::configure_threads(opts.threads);
   const auto t0 = std::chrono::steady_clock::now();
   BenchProblem p = make_bench_problem(opts.elements, opts.seed, opts.manybody);
   const double setup_s = seconds_since(t0);
 
   System& s = p.system;
+  const int team = threads::configure_threads(opts.threads, s.elements.size());
   const auto t1 = std::chrono::steady_clock::now();
   // The run loop's work per step (simulation/tensile_run.cpp) on a step that records nothing.
   for (int k = 0; k < opts.steps; ++k) {
@@ -129,7 +123,7 @@ BenchResult run_bench(const BenchOptions& opts) {
   r.elements = s.elements.size();
   r.bonds = s.bonds.size();
   r.steps = opts.steps;
-  r.threads = threads;
+  r.threads = team;
   r.wall_s = wall_s;
   r.particle_steps_per_s = static_cast<double>(r.elements) * opts.steps / std::max(wall_s, 1e-12);
   r.bytes_per_element = static_cast<double>(system_bytes(s)) / static_cast<double>(std::max<std::size_t>(r.elements, 1));

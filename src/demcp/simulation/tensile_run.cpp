@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "demcp/simulation/tensile_run.hpp"
 
-#include <omp.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -13,6 +11,7 @@
 
 #include "demcp/analysis/curve_metrics.hpp"
 #include "demcp/backend/cpu.hpp"
+#include "demcp/backend/threads.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/io/atomic_file.hpp"
 #include "demcp/io/checkpoint.hpp"
@@ -162,9 +161,10 @@ CheckpointData checkpoint_of(const System& s) {
 }
 
 RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
-  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  threads::configure_threads(opt.threads);
   Assembly a = build_assembly(config);
   System& s = a.system;
+  threads::configure_threads(opt.threads, s.elements.size());
   config.require(a.geometry.shape != SpecimenShape::periodic, "specimen.shape",
                  "a tensile run needs an open specimen (dogbone, cylinder or box); periodic cells are for `demcp elastic`");
   double r_max = 0;
@@ -193,7 +193,6 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
 }
 
 RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
-  if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const fs::path config_path = dir / "config.yaml";
   if (!fs::exists(config_path)) throw InputError("--resume " + dir.string() + ": no config.yaml there; is it a demcp run folder?");
   const Config config = load_config(config_path.string(), {});
@@ -214,6 +213,7 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   s.time = d.time;
   s.step = d.step;
   s.counters = d.counters;
+  threads::configure_threads(opt.threads, s.elements.size());
   RunState st;
   unpack_run_state(d, latest->string(), st, s);
   build_adjacency(s);
@@ -270,7 +270,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
     }
   }
 
-  const int threads = omp_get_max_threads();
+  const int threads = demcp::threads::current_threads();
   if (!opt.quiet) {
     log << "demcp " << DEMCP_VERSION << ": tensile test, config " << opt.config_source
         << (resumed ? " (resumed at step " + std::to_string(s.step) + ")" : "") << "\n"
