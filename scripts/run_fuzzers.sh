@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Runs each libFuzzer target of tests/fuzz for SECONDS on the seed corpus of tests/fuzz/corpus.
+# Runs the four libFuzzer targets of tests/fuzz for SECONDS/2 each (so the four take as long as the
+# first two took at SECONDS each) on the seed corpus of tests/fuzz/corpus.
 # BUILD_DIR is a build configured with -DDEMCP_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++, or a new folder
 # that is configured so here (fuzz targets only); the targets are built here if needed. New inputs go
 # to BUILD_DIR/fuzz/corpus/<target>, crash reproducers to BUILD_DIR/fuzz/artifacts/<target>/. Exit status 1 if any target found a problem.
@@ -16,14 +17,14 @@ if [[ ! -f "$1/CMakeCache.txt" ]]; then
     -DDEMCP_TESTS=OFF -DDEMCP_BENCH=OFF
 fi
 build=$(realpath "$1")
-seconds=$2
+seconds=$(( $2 / 2 > 0 ? $2 / 2 : 1 ))
 seeds=$source_dir/tests/fuzz/corpus
 
-cmake --build "$build" -j1 --target fuzz_checkpoint fuzz_config make_checkpoint_seed
+cmake --build "$build" -j1 --target fuzz_checkpoint fuzz_config fuzz_packing_file fuzz_vtu make_checkpoint_seed
 find_binary() { find "$build" -type f -name "$1" -perm -u+x | head -n 1; }
 
 work=$build/fuzz
-mkdir -p "$work/corpus/checkpoint" "$work/corpus/config" "$work/artifacts/checkpoint" "$work/artifacts/config"
+for name in checkpoint config packing vtu; do mkdir -p "$work/corpus/$name" "$work/artifacts/$name"; done
 # The checkpoint seed is written by the current code, so it follows the current format version.
 "$(find_binary make_checkpoint_seed)" "$work/corpus/checkpoint/seed_small.bin"
 
@@ -42,4 +43,6 @@ run() {
 }
 run checkpoint fuzz_checkpoint
 run config fuzz_config -dict="$source_dir/tests/fuzz/config.dict"
+run packing fuzz_packing_file -dict="$source_dir/tests/fuzz/packing.dict"
+run vtu fuzz_vtu -dict="$source_dir/tests/fuzz/vtu.dict"
 exit $status

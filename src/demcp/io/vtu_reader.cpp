@@ -3,8 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <optional>
@@ -51,14 +53,17 @@ class Reader {
   }
 
   // The bytes of the appended array at `offset`, checked to hold `count` values of `size` bytes.
+  // (Compared by subtraction: offsets and sizes come from the file and may be near 2^64.)
   const char* block(std::uint64_t offset, std::uint64_t count, std::size_t size, const std::string& name) const {
-    const std::uint64_t at = data_begin_ + offset;
+    const std::uint64_t after_begin = text_.size() - data_begin_;
     std::uint64_t bytes = 0;
-    if (at + sizeof bytes > text_.size()) fail("array '" + name + "' lies past the end of the file (truncated?)");
+    if (offset > after_begin || after_begin - offset < sizeof bytes)
+      fail("array '" + name + "' lies past the end of the file (truncated?)");
+    const std::uint64_t at = data_begin_ + offset;
     std::memcpy(&bytes, text_.data() + at, sizeof bytes);
-    if (bytes != count * size)
+    if (count > UINT64_MAX / size || bytes != count * size)
       fail(fmt::format("array '{}' holds {} bytes, expected {} values of {} bytes", name, bytes, count, size));
-    if (at + sizeof bytes + bytes > text_.size()) fail("array '" + name + "' is cut short (truncated file)");
+    if (bytes > text_.size() - at - sizeof bytes) fail("array '" + name + "' is cut short (truncated file)");
     return text_.data() + at + sizeof bytes;
   }
 
@@ -106,6 +111,8 @@ VtuData read_vtu(const std::filesystem::path& path) {
   d.n_points = r.number<std::size_t>(piece_tag, "NumberOfPoints");
   const auto n_cells = r.number<std::size_t>(piece_tag, "NumberOfCells");
   if (n_cells < d.n_points) r.fail(fmt::format("{} cells for {} points: not a demcp frame", n_cells, d.n_points));
+  // Each cell has a byte in the types array: this bounds the counts, so the sizes below cannot overflow.
+  if (n_cells > t.size()) r.fail(fmt::format("{} cells: more than the file's {} bytes can hold", n_cells, t.size()));
   d.n_lines = n_cells - d.n_points;
 
   const auto section_of = [&](std::size_t at) -> std::string {
@@ -144,7 +151,10 @@ VtuData read_vtu(const std::filesystem::path& path) {
         r.fail("unexpected cell array '" + name + "' of type " + type);
     } else if (section == "PointData" || section == "CellData") {
       const bool per_point = section == "PointData";
-      const std::uint64_t count = (per_point ? d.n_points : n_cells) * static_cast<std::uint64_t>(components);
+      const std::uint64_t n = per_point ? d.n_points : n_cells;
+      if (static_cast<std::uint64_t>(components) > UINT64_MAX / std::max<std::uint64_t>(n, 1))
+        r.fail(fmt::format("array '{}' of {} components for {} items overflows", name, components, n));
+      const std::uint64_t count = n * static_cast<std::uint64_t>(components);
       VtuData::Array a;
       a.components = components;
       if (type == "Float64") {

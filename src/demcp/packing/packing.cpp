@@ -152,7 +152,8 @@ Packing read_packing_file(const std::string& path) {
         int k = 0;
         int found[4] = {-1, -1, -1, -1};
         while (hs >> name) {
-          std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+          std::transform(name.begin(), name.end(), name.begin(),
+                         [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
           if (name == "x") found[0] = k;
           else if (name == "y") found[1] = k;
           else if (name == "z") found[2] = k;
@@ -166,10 +167,23 @@ Packing read_packing_file(const std::string& path) {
         continue;
       }
     }
-    std::istringstream ls(norm);
+    std::vector<std::string> tokens;
+    if (csv) {
+      // Field by field: an empty field is an error, not a shift of the columns after it.
+      for (std::size_t begin = 0;;) {
+        const std::size_t comma = std::min(line.find(',', begin), line.size());
+        const std::size_t a = line.find_first_not_of(" \t\r", begin);
+        if (a >= comma) fail("field " + std::to_string(tokens.size() + 1) + " is empty");
+        tokens.push_back(line.substr(a, line.find_last_not_of(" \t\r", comma - 1) + 1 - a));
+        if (comma == line.size()) break;
+        begin = comma + 1;
+      }
+    } else {
+      std::istringstream ls(norm);
+      for (std::string token; ls >> token;) tokens.push_back(token);
+    }
     std::vector<double> values;
-    std::string token;
-    while (ls >> token) {
+    for (const std::string& token : tokens) {
       char* end = nullptr;
       const double v = std::strtod(token.c_str(), &end);
       if (end == token.c_str() || *end != '\0') {
@@ -181,6 +195,9 @@ Packing read_packing_file(const std::string& path) {
     const int need = *std::max_element(col, col + 4) + 1;
     if (static_cast<int>(values.size()) < need)
       fail("expected " + std::to_string(need) + " numbers (x y z r), found " + std::to_string(values.size()));
+    for (const int c : col)
+      if (!std::isfinite(values[static_cast<std::size_t>(c)]))
+        fail("'" + tokens[static_cast<std::size_t>(c)] + "' is not a finite number");
     const double r = values[static_cast<std::size_t>(col[3])];
     if (!(r > 0)) fail("radius must be positive, found " + std::to_string(r));
     out.x.emplace_back(values[static_cast<std::size_t>(col[0])], values[static_cast<std::size_t>(col[1])],
@@ -193,6 +210,7 @@ Packing read_packing_file(const std::string& path) {
     lo = lo.cwiseMin(out.x[i] - Vec3::Constant(out.radius[i]));
     hi = hi.cwiseMax(out.x[i] + Vec3::Constant(out.radius[i]));
   }
+  if (!(hi - lo).allFinite()) throw InputError(path + ": the packing's extent overflows a double (key 'packing.file')");
   for (Vec3& p : out.x) p -= lo;
   out.cell.periodic = false;
   out.cell.H = (hi - lo).asDiagonal();

@@ -64,5 +64,27 @@ TEST(VtuReader, RefusesMissingForeignAndTruncatedFiles) {
   expect_refused(dir / "cut.vtu", "truncated");
 }
 
+// Found with fuzz_vtu's seed: 2^61 points make the radius array's byte count 8 × 2^61 wrap to 0, which
+// then matched an array of zero bytes, and the reader asked for a vector of 2^61 doubles (an
+// std::length_error, not an InputError).
+TEST(VtuReader, RefusesCountsTheFileCannotHold) {
+  ScratchDir dir;
+  const std::vector<double> xyz{0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const std::vector<double> radius{0, 0, 0};  // 8 zero bytes at data offset 16
+  write_vtu(dir / "f.vtu", 3, xyz.data(), {{"radius", 1, radius.data()}}, {}, 0, nullptr, {}, {});
+  std::string bytes = read_file(dir / "f.vtu");
+  const auto patch = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = bytes.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    bytes.replace(at, from.size(), to);
+  };
+  patch("NumberOfPoints=\"3\" NumberOfCells=\"3\"",
+        "NumberOfPoints=\"2305843009213693952\" NumberOfCells=\"2305843009213693952\"");
+  patch("Name=\"radius\" NumberOfComponents=\"1\" format=\"appended\" offset=\"0\"",
+        "Name=\"radius\" NumberOfComponents=\"1\" format=\"appended\" offset=\"16\"");
+  std::ofstream(dir / "huge.vtu", std::ios::binary) << bytes;
+  expect_refused(dir / "huge.vtu", "more than the file");
+}
+
 }  // namespace
 }  // namespace demcp

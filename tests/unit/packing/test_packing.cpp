@@ -53,6 +53,27 @@ TEST(PackingFile, BadFilesNameTheFileAndLine) {
   EXPECT_THROW(read_packing_file(write("nocol.csv", "x,y,z\n1,2,3\n").string()), InputError);
 }
 
+// Found by fuzz_packing_file: values beyond a double's range and empty CSV fields were read as
+// packings (an infinite radius; the columns after an empty field shifted left).
+TEST(PackingFile, RefusesNonFiniteValuesAndEmptyFields) {
+  const auto says = [](const fs::path& p, const std::string& text) {
+    try {
+      read_packing_file(p.string());
+      ADD_FAILURE() << p << " was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(p.filename().string() + ":2: " + text), std::string::npos) << e.what();
+    }
+  };
+  says(write("inf.txt", "0 0 0 1e-3\n1e-3 0 0 11e308\n"), "'11e308' is not a finite number");
+  says(write("nan.txt", "0 0 0 1e-3\nnan 0 0 1e-3\n"), "'nan' is not a finite number");
+  says(write("empty.csv", "id,x,y,z,radius\n0,0,0,,2,1e-3\n"), "field 4 is empty");
+  says(write("trailing.csv", "x,y,z,r\n0,0,0,1e-3,\n"), "field 5 is empty");
+  // Finite values whose bounding box is not.
+  EXPECT_THROW(read_packing_file(write("wide.txt", "1e308 0 0 1\n-1e308 0 0 1\n").string()), InputError);
+  // Blanks around CSV fields are still fine.
+  EXPECT_EQ(read_packing_file(write("blanks.csv", "x, y, z, r\n 0 ,0, 0 , 1e-3 \r\n").string()).x.size(), 1u);
+}
+
 TEST(Lattice, CountsAndTouchingSpheres) {
   const Packing fcc = lattice_packing(LatticeType::fcc, 0.5, {3, 3, 3});
   EXPECT_EQ(fcc.x.size(), 108u);

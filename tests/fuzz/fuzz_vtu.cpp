@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+// libFuzzer: read_vtu on arbitrary bytes must throw InputError or return arrays of the sizes it
+// announces, with every line joining two of the points. Anything else (a crash, a sanitizer report,
+// another exception, a huge allocation, a hang) is a bug.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "demcp/io/vtu_reader.hpp"
+#include "demcp/util/error.hpp"
+
+namespace {
+
+// One file per fuzzing process, removed when libFuzzer exits.
+const std::filesystem::path& input_path() {
+  static const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("demcp_fuzz_vtu_" + std::to_string(::getpid()) + ".vtu");
+  static const bool cleanup = std::atexit([] { std::remove(path.c_str()); }) == 0;
+  (void)cleanup;
+  return path;
+}
+
+void check(const demcp::VtuData& d) {
+  if (d.xyz.size() != 3 * d.n_points || d.lines.size() != 2 * d.n_lines) std::abort();
+  for (const std::int64_t p : d.lines)
+    if (p < 0 || static_cast<std::uint64_t>(p) >= d.n_points) std::abort();
+  for (const auto& [name, a] : d.point_fields)
+    if (a.values.size() != d.n_points * static_cast<std::size_t>(a.components)) std::abort();
+  for (const auto& [name, a] : d.cell_fields)
+    if (a.values.size() != d.n_lines * static_cast<std::size_t>(a.components)) std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::FILE* file = std::fopen(input_path().c_str(), "wb");
+  if (file == nullptr) std::abort();
+  if (size > 0 && std::fwrite(data, 1, size, file) != size) std::abort();
+  if (std::fclose(file) != 0) std::abort();
+  try {
+    check(demcp::read_vtu(input_path()));
+  } catch (const demcp::InputError&) {
+  }
+  return 0;
+}
