@@ -114,7 +114,9 @@ int main(int argc, char** argv) {
   run->add_option("config", run_args.config, "YAML configuration file")->check(CLI::ExistingFile);
   run->add_option("--out", run_args.out, "Output folder (default results/<name>/)");
   run->add_option("--set", run_args.sets, "Override a key: --set loading.velocity=2.5");
-  run->add_option("--threads", threads, "Threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  const std::string threads_help =
+      fmt::format("Threads (default: one per {} elements, up to all cores)", threads::elements_per_thread);
+  run->add_option("--threads", threads, threads_help)->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet", quiet, "No progress output");
   run->add_option("--seed", seed_value, "Random seed (same as --set seed=S)")->check(CLI::NonNegativeNumber);
   run->add_option("--max-steps", max_steps, "Stop after N time steps")->check(CLI::NonNegativeNumber);
@@ -129,7 +131,7 @@ int main(int argc, char** argv) {
   auto* bench = app.add_subcommand("bench", "Time the standard problem: a bonded random packing under tension");
   bench->add_option("--elements", bench_opts.elements, "Elements (default 50000)")->check(CLI::PositiveNumber);
   bench->add_option("--steps", bench_opts.steps, "Timed steps (default 200)")->check(CLI::PositiveNumber);
-  bench->add_option("--threads", bench_opts.threads, "Threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  bench->add_option("--threads", bench_opts.threads, threads_help)->check(CLI::NonNegativeNumber);
   bench->add_flag("--json", bench_json_out, "Print the figures as JSON");
   bench->add_flag("--manybody", bench_opts.manybody, "Add the local-strain many-body term (its cost against pair-only)");
 

@@ -8,11 +8,12 @@
 namespace demcp::threads {
 
 // Elements each thread needs to earn its keep. A step costs about 0.5 µs per element on one thread
-// (1.9 M particle-steps/s), and each of its parallel loops about 30 µs more on two threads with idle
-// threads asleep (fork, wake-up, barrier; BM_ParallelRegion on the shared 2-vCPU VM): at 2 000
-// elements half a step's work (0.5 ms) outweighs the synchronisation of its parallel loops (at most
-// 6 × 30 µs), so 1 000 elements per thread, and one thread below 2 000 (where the loops' own `if`
-// clauses run most of them serially anyway). docs/performance.md, "Threads on a shared machine".
+// (1.9 M particle-steps/s), and each of its parallel loops about 6 µs more on two threads with idle
+// threads asleep (fork, wake-up, barrier: BM_ParallelRegion, 15.5 against 10.0 µs on the shared
+// 2-vCPU VM at load 9; 1.27 ms with spinning threads). 1 000 elements per thread keeps half a step's
+// work (0.5 ms at 2 000 elements) far above the synchronisation of its loops (at most 6 a step);
+// below 2 000 elements most loops run serially under their own `if` clauses anyway.
+// docs/performance.md, "Threads on a shared machine".
 inline constexpr std::size_t elements_per_thread = 1000;
 
 // The team size: `requested` when > 0; else elements / elements_per_thread, at least 1 and at most

@@ -15,7 +15,7 @@ namespace demcp {
 struct BenchOptions {
   std::size_t elements = 50000;  // target element count of the carved specimen
   int steps = 200;
-  int threads = 0;  // 0 = all the OpenMP runtime offers
+  int threads = 0;  // 0 = by the problem size (backend/threads.hpp)
   std::uint64_t seed = 1;
   bool manybody = false;  // add the local-strain term (Cu's ΔC): its cost relative to pair-only
 };

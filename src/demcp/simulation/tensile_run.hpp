@@ -16,7 +16,7 @@ struct RunOptions {
   std::filesystem::path out_dir;
   bool quiet = false;
   std::int64_t max_steps = 0;  // from the command line; 0 = the config's loading.max_steps
-  int threads = 0;             // 0 = all cores
+  int threads = 0;             // 0 = by the problem size (backend/threads.hpp)
   std::string config_source;   // the config file, or "built-in default"
   bool resume = false;         // continue the run in out_dir from its latest checkpoint
   std::int64_t checkpoint_every = -1;  // from the command line; -1 = the config's checkpoint.every
