@@ -2,13 +2,13 @@
 // The many-body term through the time step (THEORY.md §2.3, §8 T2, T3): elastic constants from the
 // probe, a rotated grain, momentum and energy conservation, damaged elements, thread independence.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 #include <random>
 
 #include "../support/systems.hpp"
 #include "demcp/backend/cpu.hpp"
+#include "demcp/backend/threads.hpp"
 #include "demcp/bonds/events.hpp"
 #include "demcp/crystal/orientation.hpp"
 #include "demcp/dynamics/step.hpp"
@@ -178,11 +178,11 @@ TEST(ManyBodyPipeline, OneAndTwoThreadsGiveTheSameBits) {
   ASSERT_EQ(s.elements.size(), 5324u);
   perturb_positions(s, 0.02, 9);
   System two = s;
-  const int threads = omp_get_max_threads();
-  omp_set_num_threads(1);
+  const int threads = demcp::threads::current_threads();
+  demcp::threads::configure_threads(1);
   evaluate_forces(s, false);
-  omp_set_num_threads(2);
+  demcp::threads::configure_threads(2);
   evaluate_forces(two, false);
-  omp_set_num_threads(threads);
+  demcp::threads::configure_threads(threads);
   for (std::size_t e = 0; e < s.elements.size(); ++e) ASSERT_EQ(s.elements.force[e], two.elements.force[e]) << e;
 }

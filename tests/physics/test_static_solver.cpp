@@ -5,13 +5,13 @@
 // the affine one only bounds: C_affine − C is positive semidefinite) and give the same bits on any
 // thread count.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <Eigen/Eigenvalues>
 #include <random>
 #include <vector>
 
 #include "../support/systems.hpp"
+#include "demcp/backend/threads.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/loading/elastic_probe.hpp"
 #include "demcp/loading/linear_response.hpp"
@@ -53,10 +53,10 @@ System disordered_fcc(int cells) {
 }
 
 StiffnessMeasurement probe_on_threads(const System& s, int threads) {
-  const int before = omp_get_max_threads();
-  omp_set_num_threads(threads);
+  const int before = demcp::threads::current_threads();
+  demcp::threads::configure_threads(threads);
   const StiffnessMeasurement m = measure_stiffness(s, ProbeSettings{});
-  omp_set_num_threads(before);
+  demcp::threads::configure_threads(before);
   return m;
 }
 
@@ -118,13 +118,13 @@ TEST(StaticSolver, SameBitsOnOneAndTwoThreads) {
     for (int j = 0; j < 6; ++j) EXPECT_EQ(m.C(i, j), two(i, j)) << "C" << i + 1 << j + 1;
   // 5 324 elements (> 4 096): one solve whose stages run in parallel.
   const System large = strained(disordered_fcc(11), 3, 1e-5);
-  const int threads = omp_get_max_threads();
+  const int threads = demcp::threads::current_threads();
   std::vector<System> solved(2, large);
   for (int t : {1, 2}) {
-    omp_set_num_threads(t);
+    demcp::threads::configure_threads(t);
     const StaticResult r = solve_static(solved[t - 1], {});
     EXPECT_LT(r.residual, StaticSettings{}.tolerance);
   }
-  omp_set_num_threads(threads);
+  demcp::threads::configure_threads(threads);
   for (std::size_t e = 0; e < large.elements.size(); ++e) ASSERT_EQ(solved[0].elements.x[e], solved[1].elements.x[e]) << e;
 }
