@@ -15,3 +15,6 @@ add_dependencies(test_output_files demcp)
 # Input at fault (sizes, devices, unwritable output, damaged run folders, values outside physics): exit 2.
 demcp_add_test(test_input_faults SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_input_faults.cpp LABEL cli)
 add_dependencies(test_input_faults demcp)
+# Idle threads sleep: the CPU time of `demcp bench` on 2 threads against 1 (a few seconds).
+demcp_add_test(test_threads_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_threads_cli.cpp LABEL cli)
+add_dependencies(test_threads_cli demcp)

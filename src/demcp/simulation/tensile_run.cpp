@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "demcp/simulation/tensile_run.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,6 +13,7 @@
 
 #include "demcp/analysis/curve_metrics.hpp"
 #include "demcp/backend/cpu.hpp"
+#include "demcp/backend/threads.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/io/atomic_file.hpp"
 #include "demcp/io/checkpoint.hpp"
@@ -201,12 +200,13 @@ CheckpointData checkpoint_of(const System& s) {
 }
 
 RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
-  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  threads::configure_threads(opt.threads);
   // Before the assembly: a periodic cell is never a tensile specimen, whatever its size.
   config.require(config.get_string("specimen.shape") != "periodic", "specimen.shape",
                  "a tensile run needs an open specimen (dogbone, cylinder or box); periodic cells are for `demcp elastic`");
   Assembly a = build_assembly(config);
   System& s = a.system;
+  threads::configure_threads(opt.threads, s.elements.size());
   double r_max = 0;
   for (double r : s.elements.radius) r_max = std::max(r_max, r);
   double ramp = config.get_real("loading.ramp_time");
@@ -246,7 +246,6 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
 }
 
 RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
-  if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const fs::path config_path = dir / "config.yaml";
   if (!fs::exists(config_path)) throw InputError("--resume " + dir.string() + ": no config.yaml there; is it a demcp run folder?");
   remove_stale_temp_files(dir, true);  // left by a killed run
@@ -274,6 +273,7 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   s.time = d.time;
   s.step = d.step;
   s.counters = d.counters;
+  threads::configure_threads(opt.threads, s.elements.size());
   RunState st;
   unpack_run_state(d, latest->string(), st, s);
   const std::int64_t max_steps = opt.max_steps > 0 ? opt.max_steps : st.max_steps;
@@ -353,7 +353,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
     for (double v : stresses) peak = std::max(peak, v);
   }
 
-  const int threads = omp_get_max_threads();
+  const int threads = demcp::threads::current_threads();
   if (!opt.quiet) {
     log << "demcp " << DEMCP_VERSION << ": tensile test, config " << opt.config_source
         << (resumed ? " (resumed at step " + std::to_string(s.step) + ")" : "") << "\n"
