@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "demcp/simulation/run_resume.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdlib>
@@ -61,8 +62,11 @@ CurveSoFar read_curve_so_far(const std::filesystem::path& csv, std::size_t colum
     while (p < stop) {
       char* next = nullptr;
       row.push_back(std::strtod(p, &next));
-      if (next == p || (next < stop && *next != ',') || next > stop)
-        throw InputError("'" + csv.string() + "', line " + std::to_string(line_no) + ": not a row of numbers");
+      if (next == p || (next < stop && *next != ',') || next > stop) {
+        const char* field_end = std::find(p, stop, ',');
+        throw InputError("'" + csv.string() + "', line " + std::to_string(line_no) + ": '" +
+                         std::string(p, field_end) + "' is not a number (not a row of numbers)");
+      }
       p = next + 1;
     }
     if (row.size() != columns)
