@@ -96,9 +96,9 @@ double critical_step(const fs::path& dir) {
 }  // namespace
 
 TEST(RunOutcome, ABlowUpIsExitThreeNamingTheStepAndWhatWentWrong) {
-  // Above the critical step the central-difference integrator is unstable (THEORY.md §8 T7): at 1.2
+  // Above the critical step (ω_max dt > 2) the central-difference integrator is unstable: at 1.2
   // and 1.5 times it the bonds shatter and fling the fragments with energy no grip put in, at 3 times
-  // it the elements fly out of the domain. Today each of these ended with exit 0 and a summary.
+  // it the elements fly out of the domain. Without the blow-up bounds each ended with exit 0 and a summary.
   const fs::path d = demcp::test::scratch_dir("outcome_blowup");
   const double critical = critical_step(d);
   ASSERT_GT(critical, 0);
