@@ -23,21 +23,17 @@
 
 namespace fs = std::filesystem;
 
+using demcp::test::source_dir;
+
 namespace {
 using demcp::test::Result;
 
 Result run(const std::string& args) { return demcp::test::run_demcp(args); }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("demcp_cli_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return demcp::test::scratch_dir("cli_" + name); }
 
 fs::path write(const fs::path& dir, const std::string& name, const std::string& text) {
-  std::ofstream(dir / name) << text;
-  return dir / name;
+  return demcp::test::write_text(dir, name, text);
 }
 
 std::string read(const fs::path& p) {
@@ -47,7 +43,6 @@ std::string read(const fs::path& p) {
   return ss.str();
 }
 
-fs::path source_dir() { return std::getenv("DEMCP_SOURCE_DIR"); }
 }  // namespace
 
 TEST(Cli, UnknownKeyIsExitTwoNamingFileLineAndKey) {

@@ -24,16 +24,12 @@ using demcp::test::Result;
 using demcp::test::run_demcp;
 using demcp::test::run_shell;
 
+using demcp::test::source_dir;
+
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("demcp_fields_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return demcp::test::scratch_dir("fields_" + name); }
 
-fs::path source_dir() { return std::getenv("DEMCP_SOURCE_DIR"); }
 
 // An FCC block of cells³ unit cells (a = 1 m, as in T12) with its nearest-neighbour bonds.
 struct Lattice {

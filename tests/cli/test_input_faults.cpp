@@ -26,16 +26,10 @@ Result run(const std::string& args) {
   return demcp::test::run_shell("timeout 60 " + std::string(exe) + " " + args);
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("demcp_faults_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return demcp::test::scratch_dir("faults_" + name); }
 
 fs::path write(const fs::path& dir, const std::string& name, const std::string& text) {
-  std::ofstream(dir / name) << text;
-  return dir / name;
+  return demcp::test::write_text(dir, name, text);
 }
 
 bool has(const Result& r, const std::string& part) { return r.output.find(part) != std::string::npos; }
@@ -176,9 +170,9 @@ TEST(InputFaults, ValuesOutsidePhysicsAreRefusedBeforeAnyWork) {
 
 TEST(InputFaults, FitTargetsMustBeFiniteStableCrystals) {
   const fs::path d = scratch("fit");
-  for (const std::string& target : {"--C11 1e300 --C12 1e299 --C44 1e299", "--C11 inf --C12 100 --C44 100",
-                                    "--C11 nan --C12 100 --C44 100"}) {
-    const Result r = run("fit " + target + " --out " + (d / "a").string());
+  for (const char* target : {"--C11 1e300 --C12 1e299 --C44 1e299", "--C11 inf --C12 100 --C44 100",
+                             "--C11 nan --C12 100 --C44 100"}) {
+    const Result r = run(std::string("fit ") + target + " --out " + (d / "a").string());
     EXPECT_EQ(r.code, 2) << target << ": " << r.output;
     EXPECT_TRUE(has(r, "fit target")) << r.output;
   }

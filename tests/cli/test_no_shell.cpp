@@ -18,11 +18,12 @@ namespace fs = std::filesystem;
 using demcp::test::Result;
 using demcp::test::run_argv;
 
+using demcp::test::source_dir;
+
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("demcp_noshell_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = demcp::test::scratch_dir("noshell_" + name);
   fs::create_directories(dir / "work");
   return dir;
 }
@@ -55,7 +56,6 @@ std::string yaml_quoted(const std::string& s) {
 
 bool have_matplotlib() { return run_argv({"/usr/bin/python3", "-c", "import matplotlib"}).code == 0; }
 
-fs::path source_dir() { return std::getenv("DEMCP_SOURCE_DIR"); }
 
 const std::vector<std::string> tiny_run = {"--quiet", "--max-steps", "2"};
 

@@ -24,8 +24,7 @@ using demcp::test::run_argv;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("demcp_outputs_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = demcp::test::scratch_dir("outputs_" + name);
   fs::create_directories(dir / "work");
   return dir;
 }

@@ -4,9 +4,13 @@
 #pragma once
 #include <sys/wait.h>
 
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace demcp::test {
@@ -28,6 +32,31 @@ inline Result run_shell(const std::string& cmd) {
 inline Result run_demcp(const std::string& args) {
   const char* exe = std::getenv("DEMCP_BINARY") ? std::getenv("DEMCP_BINARY") : DEMCP_TEST_BINARY;
   return run_shell(std::string(exe) + " " + args);
+}
+
+// The source tree (its examples, scripts and data): CTest passes it as DEMCP_SOURCE_DIR.
+inline std::filesystem::path source_dir() {
+  const char* dir = std::getenv("DEMCP_SOURCE_DIR");
+  if (dir == nullptr) {
+    std::fputs("DEMCP_SOURCE_DIR is not set: run the tests with ctest, or set it to the source tree\n", stderr);
+    std::exit(2);
+  }
+  return dir;
+}
+
+// A new, empty folder demcp_<tag>_<pid> under the system's temporary folder (one per test process).
+inline std::filesystem::path scratch_dir(const std::string& tag) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("demcp_" + tag + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline std::filesystem::path write_text(const std::filesystem::path& dir, const std::string& name,
+                                        const std::string& text) {
+  std::ofstream(dir / name) << text;
+  return dir / name;
 }
 
 }  // namespace demcp::test
