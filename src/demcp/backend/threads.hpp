@@ -4,6 +4,7 @@
 // speed only: every loop writes by its own index, so the bits do not depend on the thread count.
 #pragma once
 #include <cstddef>
+#include <string_view>
 
 namespace demcp::threads {
 
@@ -20,8 +21,16 @@ inline constexpr std::size_t elements_per_thread = 1000;
 // `available`; elements 0 means the size is not known yet (a run's set-up) and gives `available`.
 int choose_thread_count(int requested, std::size_t elements, int available);
 
+// Cores left to this program: `cores` less the cores that /proc/loadavg says other programs keep busy
+// (the fewer of the other runnable tasks now, its fourth field less this program's own thread, and
+// the rounded 1-minute load average), at least 1; `cores` when the text cannot be read. A parallel loop is as slow as its slowest thread, so a thread that must share its core
+// with another program makes N threads slower than one (bench/contended.sh).
+int idle_cores(std::string_view loadavg, int cores);
+
 // Sets the OpenMP team size for the parallel loops that follow to choose_thread_count(requested,
-// elements, the runtime's default: OMP_NUM_THREADS or all cores) and returns it.
+// elements, available) and returns it; `available` is the runtime's default (OMP_NUM_THREADS or all
+// cores), less the cores that other programs kept busy when the first call read /proc/loadavg
+// (not when OMP_NUM_THREADS set the count).
 int configure_threads(int requested, std::size_t elements = 0);
 
 // The team size the next parallel loop gets (1 without OpenMP).
