@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Scratch folders and file reading for the run-outcome and resume tests.
+// File reading for the run-outcome and resume tests (scratch folders: support/cli.hpp).
 #pragma once
 #include <unistd.h>
 
@@ -12,13 +12,6 @@
 #include "../support/cli.hpp"
 
 namespace demcp::test {
-
-inline std::filesystem::path scratch_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("demcp_" + name + "_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 inline std::string file_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
