@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     b.shear_strength.push_back(1.5e9);
     b.rest_length.push_back(1e-4);
     b.branch_prev.push_back(Vec3(1e-4, 0, 0));
+    b.ref_branch.push_back(Vec3(1e-4, 0, 0));
     b.fs.push_back(Vec3(0, 1e-3, 0));
     b.mt.push_back(1e-9);
     b.mb.push_back(Vec3(0, 0, 1e-9));

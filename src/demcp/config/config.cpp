@@ -205,22 +205,41 @@ Origin origin_of(const std::string& path, const YAML::Mark& mark) {
 constexpr std::uintmax_t kMaxConfigBytes = 1 << 20;
 
 // "file:line:1" of the document marker that starts the second document of `text`.
-std::string second_document_where(const std::string& path, const std::string& text) {
+// The first line that is not blank, a comment, a document marker or a directive; 0 when none is.
+int first_content_line(const std::string& text) {
+  std::istringstream lines(text);
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    const std::string_view t = trim(line);
+    if (!t.empty() && t.front() != '#' && t.front() != '%' && t != "---" && t != "..." && t != "~" && t != "null")
+      return number;
+  }
+  return 0;
+}
+
+// The line where a second YAML document starts: a `---` marker after content, or content after a
+// `...` end marker; 0 when the text holds one document. yaml-cpp's LoadAll would tell, but it never
+// returns on some inputs (0.7 loops on ",t"), so the markers are found here and Load reads the first.
+int second_document_line(const std::string& text) {
   std::istringstream lines(text);
   std::string line;
   int number = 0;
   bool content = false;  // a marker before any content opens the first document
+  bool ended = false;    // after `...`, any content is a second document
   while (std::getline(lines, line)) {
     ++number;
     const std::string_view t = trim(line);
     if (t.starts_with("---") && (t.size() == 3 || t[3] == ' ' || t[3] == '\t')) {
-      if (content) return Origin{path, number, 1}.where();
+      if (content) return number;
       content = true;
+    } else if (t == "...") {
+      ended = content;
     } else if (!t.empty() && t.front() != '#' && !t.starts_with("%")) {
+      if (ended) return number;
       content = true;
     }
   }
-  return path;
+  return 0;
 }
 
 }  // namespace
@@ -348,20 +367,26 @@ class ConfigReader {
     text << in.rdbuf();
     YAML::Node root;
     try {
-      const std::vector<YAML::Node> documents = YAML::LoadAll(text.str());
-      if (documents.size() > 1) {
-        // yaml-cpp gives no position for an empty document, so the marker's line is found here.
+      if (const int line = second_document_line(text.str()); line > 0) {
         throw InputError(fmt::format("{}: a second YAML document (after '---'); allowed: one document "
                                      "per config file (base: combines files)",
-                                     second_document_where(path, text.str())));
+                                     Origin{path, line, 1}.where()));
       }
-      if (!documents.empty()) root = documents.front();
+      root = YAML::Load(text.str());
     } catch (const YAML::Exception& e) {
       if (e.mark.is_null()) throw InputError(fmt::format("{}: YAML syntax error: {}", path, e.msg));
       throw InputError(fmt::format("{}: YAML syntax error: {}", origin_of(path, e.mark).where(),
                                    e.msg));
     }
-    if (root.IsNull()) return;
+    if (root.IsNull()) {
+      // Empty, or comments alone: all defaults. Text that YAML reads as nothing (yaml-cpp 0.7 reads
+      // ",t" so) is no config.
+      if (const int line = first_content_line(text.str()); line > 0) {
+        throw InputError(fmt::format("{}: no map of keys here (YAML reads the file as empty)",
+                                     Origin{path, line, 1}.where()));
+      }
+      return;
+    }
     if (!root.IsMap()) {
       throw InputError(fmt::format("{}: {} where a map of keys is expected at the top level",
                                    origin_of(path, root.Mark()).where(), describe(root)));

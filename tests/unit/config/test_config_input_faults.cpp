@@ -54,6 +54,19 @@ std::string load_error(const std::string& path) {
 
 bool has(const std::string& message, const std::string& part) { return message.find(part) != std::string::npos; }
 
+// Found by fuzz_config: yaml-cpp 0.7's LoadAll never returns on ",t", and Load reads it as an empty
+// document, which ran the default config.
+TEST_F(ConfigFaults, TextThatYamlReadsAsNothingIsRefusedAndNeverHangs) {
+  const std::string comma = load_error(write("comma.yaml", ",t"));
+  EXPECT_TRUE(has(comma, "comma.yaml:1:1:")) << comma;
+  EXPECT_TRUE(has(comma, "no map of keys")) << comma;
+  // Blank lines, comments and markers alone are an empty config: all defaults.
+  EXPECT_NO_THROW(load_config(write("empty.yaml", "# defaults\n\n---\n...\n"), {}));
+  // Content after an end marker is a second document.
+  const std::string after_end = load_error(write("end.yaml", "name: a\n...\nname: b\n"));
+  EXPECT_TRUE(has(after_end, "end.yaml:3:1:")) << after_end;
+}
+
 TEST_F(ConfigFaults, SecondDocumentIsRefusedAtItsMarker) {
   const std::string two = load_error(write("two.yaml", "name: a\nseed: 2\n---\nname: b\n"));
   EXPECT_TRUE(has(two, "two.yaml:3:1:")) << two;
