@@ -15,24 +15,14 @@
 
 #include "demcp/io/checkpoint.hpp"
 #include "demcp/util/error.hpp"
+#include "input_file.hpp"
 
 namespace {
 
-// One file per fuzzing process, removed when libFuzzer exits (the handler is registered after the
-// path is built, so it runs before the path is destroyed).
-const std::filesystem::path& input_path() {
-  static const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("demcp_fuzz_checkpoint_" + std::to_string(::getpid()) + ".bin");
-  static const bool cleanup = std::atexit([] { std::remove(path.c_str()); }) == 0;
-  (void)cleanup;
-  return path;
-}
+const std::filesystem::path& input_path() { return demcp::fuzz::input_path("checkpoint", ".bin"); }
 
 void read_input(const std::uint8_t* data, std::size_t size) {
-  std::FILE* file = std::fopen(input_path().c_str(), "wb");
-  if (file == nullptr) std::abort();
-  if (size > 0 && std::fwrite(data, 1, size, file) != size) std::abort();
-  if (std::fclose(file) != 0) std::abort();
+  demcp::fuzz::write_input(input_path(), data, size);
   try {
     demcp::read_checkpoint(input_path());
   } catch (const demcp::InputError&) {

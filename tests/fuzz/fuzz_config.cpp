@@ -13,6 +13,7 @@
 
 #include "demcp/config/config.hpp"
 #include "demcp/util/error.hpp"
+#include "input_file.hpp"
 
 namespace {
 
@@ -39,10 +40,7 @@ const std::string& input_path() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::FILE* file = std::fopen(input_path().c_str(), "wb");
-  if (file == nullptr) std::abort();
-  if (size > 0 && std::fwrite(data, 1, size, file) != size) std::abort();
-  if (std::fclose(file) != 0) std::abort();
+  demcp::fuzz::write_input(input_path(), data, size);
   try {
     demcp::load_config(input_path(), {});
   } catch (const demcp::InputError&) {

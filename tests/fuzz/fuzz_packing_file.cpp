@@ -14,17 +14,11 @@
 
 #include "demcp/packing/packing.hpp"
 #include "demcp/util/error.hpp"
+#include "input_file.hpp"
 
 namespace {
 
-// One file per fuzzing process, removed when libFuzzer exits.
-const std::filesystem::path& input_path() {
-  static const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("demcp_fuzz_packing_" + std::to_string(::getpid()) + ".txt");
-  static const bool cleanup = std::atexit([] { std::remove(path.c_str()); }) == 0;
-  (void)cleanup;
-  return path;
-}
+const std::filesystem::path& input_path() { return demcp::fuzz::input_path("packing", ".txt"); }
 
 void check(const demcp::Packing& p) {
   if (p.x.empty() || p.x.size() != p.radius.size()) std::abort();
@@ -40,10 +34,7 @@ void check(const demcp::Packing& p) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::FILE* file = std::fopen(input_path().c_str(), "wb");
-  if (file == nullptr) std::abort();
-  if (size > 0 && std::fwrite(data, 1, size, file) != size) std::abort();
-  if (std::fclose(file) != 0) std::abort();
+  demcp::fuzz::write_input(input_path(), data, size);
   try {
     check(demcp::read_packing_file(input_path().string()));
   } catch (const demcp::InputError&) {

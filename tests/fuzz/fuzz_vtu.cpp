@@ -13,17 +13,11 @@
 
 #include "demcp/io/vtu_reader.hpp"
 #include "demcp/util/error.hpp"
+#include "input_file.hpp"
 
 namespace {
 
-// One file per fuzzing process, removed when libFuzzer exits.
-const std::filesystem::path& input_path() {
-  static const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("demcp_fuzz_vtu_" + std::to_string(::getpid()) + ".vtu");
-  static const bool cleanup = std::atexit([] { std::remove(path.c_str()); }) == 0;
-  (void)cleanup;
-  return path;
-}
+const std::filesystem::path& input_path() { return demcp::fuzz::input_path("vtu", ".vtu"); }
 
 void check(const demcp::VtuData& d) {
   if (d.xyz.size() != 3 * d.n_points || d.lines.size() != 2 * d.n_lines) std::abort();
@@ -38,10 +32,7 @@ void check(const demcp::VtuData& d) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::FILE* file = std::fopen(input_path().c_str(), "wb");
-  if (file == nullptr) std::abort();
-  if (size > 0 && std::fwrite(data, 1, size, file) != size) std::abort();
-  if (std::fclose(file) != 0) std::abort();
+  demcp::fuzz::write_input(input_path(), data, size);
   try {
     check(demcp::read_vtu(input_path()));
   } catch (const demcp::InputError&) {
