@@ -13,40 +13,15 @@
 
 #include "demcp/config/config.hpp"
 #include "demcp/util/error.hpp"
+#include "config_files.hpp"
 
 namespace demcp {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ConfigFaults : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / (std::string("demcp_faults_") + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path path = dir_ / name;
-    std::ofstream(path) << text;
-    return path.string();
-  }
-
-  fs::path dir_;
-};
-
-std::string input_error(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return {};
-}
+using ConfigFaults = test::ConfigFiles;
+using test::input_error;
 
 std::string load_error(const std::string& path) {
   return input_error([&] { load_config(path, {}); });

@@ -12,45 +12,17 @@
 
 #include "demcp/config/config.hpp"
 #include "demcp/util/error.hpp"
+#include "config_files.hpp"
 
 namespace demcp {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ConfigFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           (std::string("demcp_config_") + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+using test::ConfigFiles;
+using test::input_error;
 
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path path = dir_ / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << text;
-    return path.string();
-  }
-
-  fs::path dir_;
-};
-
-// The InputError message of `action`, or a test failure if it throws none.
-std::string input_error(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return {};
-}
-
-// The message names the file at line:column and the key, as INTERFACE.md's exit code 2 requires.
+// The message names the file at line:column and the key, as the promise of exit code 2 requires.
 void expect_points_at(const std::string& message, const std::string& file, int line, int column,
                       const std::string& key) {
   EXPECT_NE(message.find(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ":"),
