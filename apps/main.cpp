@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The demcp command line (INTERFACE.md): parses arguments, calls the library, maps errors to exit codes.
+// The demcp command line (README): parses arguments, calls the library, maps errors to exit codes.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 

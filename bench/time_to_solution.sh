@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # Time to solution (docs/performance.md): examples/performance/dogbone_50k_exponential.yaml pulled to
 # 10 % strain on all cores and timed, then again at half the loading rate (the quasi-static check of
-# MODEL.md §6: the curve must not change). Prints each run's wall time and the difference of the two
+# docs/model.md §6: the curve must not change). Prints each run's wall time and the difference of the two
 # curves' mean stress over 0.75-1.25 times 1, 2, 5 and 10 % extensometer strain (calibrate_curve.py's
 # rate check).
 # Usage: bench/time_to_solution.sh [OUT_DIR [--set KEY=VALUE ...]]   (DEMCP=path/to/demcp to choose the binary)

@@ -9,13 +9,13 @@ under-prediction, and never saturating, so the search always has a slope); a poi
 not reach (it fractured first) counts as 1, a factor e, so the search is pushed towards ductility as
 well as the flow stress. Nelder-Mead (scipy) over the logarithms of the parameters, inside the given bounds.
 
-Usage (the README has the Nimonic 75 example):
+Usage (docs/calibration.md has the Nimonic 75 example):
   scripts/calibrate_curve.py --base examples/paper/hardening_exponential_cylinder.yaml \
       --target data/nimonic75_600C_estimate.csv \
       --param bonds.modulus=100e9:400e9 --param bonds.shear_strength=0.1e9:1e9 \
       --param hardening.h0=0.005:0.1 --trials 24 --out results/calibration
 
-The search can only trust a curve that does not depend on the loading rate (MODEL.md §6): a trial
+The search can only trust a curve that does not depend on the loading rate (docs/model.md §6): a trial
 that runs too fast lets inertia and damping carry load, and the fit then matches a rate effect, not a
 material. So the best parameters run once more at half the loading velocity (the quasi-static check;
 --no-rate-check skips it), and the relative difference of the mean stress over 0.75-1.25 times 1, 2,

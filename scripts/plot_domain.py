@@ -2,11 +2,11 @@
 # SPDX-License-Identifier: MIT
 """Draw the reachable elastic domain of the pair-bond model (DIR/domain.csv from `demcp map`).
 
-The (C12/C11, C44/C11) plane (PAPER_NOTES.md §3.3, the paper's Fig. 5a): one marker per swept point,
+The (C12/C11, C44/C11) plane (the paper's Fig. 5a; docs/model.md §4): one marker per swept point,
 coloured by distribution (normal lobes along <100> or <111>), open for the affine estimate and filled
 for the probe-measured points; the reference materials of data/cubic_elastic_constants.csv, labelled;
 the Zener = 1 line C44/C11 = (1 - C12/C11)/2 and the Cauchy line C12 = C44 (pair bonds lie on or
-above it in the affine limit, THEORY.md §1.4).
+above it in the affine limit, docs/derivations.md §1.4).
 
     /usr/bin/python3 scripts/plot_domain.py DIR [--materials FILE.csv] [-o DIR/domain.png]
 

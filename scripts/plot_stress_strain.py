@@ -4,7 +4,7 @@
 
 Stress (MPa) against specimen strain, solid, and against grip strain, dashed. An optional reference
 curve (columns strain,stress_MPa[,band_low_MPa,band_high_MPa]; lines starting with # are comments)
-is drawn with its band shaded. The Nimonic 75 600 C curve in shared/reference is an engineering
+is drawn with its band shaded. The Nimonic 75 600 C curve in data/ is an engineering
 ESTIMATE, not measured data: a reference file whose comments say "estimate" gets that word added to
 its label unless --reference-label already has it.
 

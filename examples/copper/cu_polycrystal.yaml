@@ -1,6 +1,6 @@
 # Copper with all three cubic constants: isotropic pair bonds plus the many-body local-strain term
-# (THEORY.md §2.3), fitted to Cu (C11 168.4, C12 121.4, C44 75.4 GPa; data/cubic_elastic_constants.csv)
-# on an 8 000-element single-crystal cell by
+# (docs/derivations.md §2.3), fitted to Cu (C11 168.4, C12 121.4, C44 75.4 GPa;
+# data/cubic_elastic_constants.csv) on an 8 000-element single-crystal cell by
 #   demcp fit --model manybody --material cu --set elastic.cell_elements=8000
 # (achieved 168.38 / 121.36 / 75.45 GPa), here in 100 random grains.
 #   demcp elastic examples/copper/cu_polycrystal.yaml   # K and G of the polycrystal, 27 000-element cell

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The command line as a user meets it (INTERFACE.md): bad input gives exit 2 and names the key;
+// The command line as a user meets it (README): bad input gives exit 2 and names the key;
 // the built-in default equals examples/default.yaml; the same seed gives the same bits on 1 and 2 threads.
 #include <gtest/gtest.h>
 
@@ -267,7 +267,7 @@ TEST(Cli, CorruptCheckpointIsRefusedWithExitTwo) {
 }
 
 TEST(Cli, ManyBodyFitThenElasticReproducesTheTargetAndIsStable) {
-  // Al (HL): C12 = 61.3 > C44 = 28.5 GPa, out of any pair model's reach (THEORY.md §1.4).
+  // Al (HL): C12 = 61.3 > C44 = 28.5 GPa, out of any pair model's reach (docs/derivations.md §1.4).
   const fs::path dir = scratch("mbfit");
   const Result fit = run("fit --model manybody --material al --out " + (dir / "fit").string());
   ASSERT_EQ(fit.code, 0) << fit.output;
@@ -311,7 +311,7 @@ std::string timestep_setting(double dt) {
 
 TEST(Cli, TimestepAboveTheCriticalStepIsRefusedUnlessForced) {
   // The critical step of this specimen, from a one-step run; central differences are stable below it
-  // and grow without bound above it (THEORY.md §6, tested on a chain by Integrator.T7).
+  // and grow without bound above it (docs/derivations.md §6, tested on a chain by Integrator.T7).
   const fs::path d = scratch("timestep");
   const double critical = small_run_critical_step(d);
   ASSERT_GT(critical, 0);
@@ -334,8 +334,8 @@ TEST(Cli, TimestepAboveTheCriticalStepIsRefusedUnlessForced) {
 
 TEST(Cli, BlowUpIsExitThreeNamingStepAndElementAndOutputsStayValid) {
   // Unbreakable bonds and 10 × the critical step: velocity Verlet grows without bound above it
-  // (THEORY.md §8 T7), so the state overflows; the run must stop with exit 3 naming the step and the
-  // element, and the CSV written so far must still parse (whole rows under its header).
+  // (docs/derivations.md §8 T7), so the state overflows; the run must stop with exit 3 naming the step and
+  // the element, and the CSV written so far must still parse (whole rows under its header).
   const fs::path d = scratch("blowup");
   const double critical = small_run_critical_step(d);
   ASSERT_GT(critical, 0);

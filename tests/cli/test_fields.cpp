@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// `demcp fields REF.vtu CUR.vtu` (MODEL.md §8): on an FCC block deformed affinely D²min is zero to
-// round-off and the cage strain is the imposed one (THEORY.md §8 T12); one displaced neighbour gives
-// D²min = 0.75|δ|²; bad input is exit 2; between a run's first and last frames it reproduces the run's
+// `demcp fields REF.vtu CUR.vtu` (docs/model.md §8): on an FCC block deformed affinely D²min is zero to
+// round-off and the cage strain is the imposed one (docs/derivations.md §8 T12); one displaced neighbour
+// gives D²min = 0.75|δ|²; bad input is exit 2; between a run's first and last frames it reproduces the run's
 // own fields. Then the plotting scripts run on that small run's outputs (a broken script fails here).
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Anisotropic cubic elasticity through the whole pipeline (configuration -> random periodic packing
-// -> direction laws -> elastic probe -> crystal-frame fit): THEORY.md §1.2-1.5 (T5), §3 (polycrystal
-// homogenisation), §4 (probe), and the fit of the pair model to the reference materials.
+// -> direction laws -> elastic probe -> crystal-frame fit): docs/derivations.md §1.2-1.5 (T5), §3
+// (polycrystal homogenisation), §4 (probe), and the fit of the pair model to the reference materials.
 //
 // Noise levels used as tolerances were measured on these packings (seeds 1-3, default radii,
 // porosity 0.36) and are stated where they are used: a random packing of N elements is only
@@ -47,7 +47,7 @@ void point_at_source_data() {
     setenv("DEMCP_DATA_DIR", (std::string(source) + "/data").c_str(), 0);
 }
 
-// Cubic-harmonic normal stiffness, (almost) no shear stiffness: THEORY.md §1.5 / §8 T5.
+// Cubic-harmonic normal stiffness, (almost) no shear stiffness: docs/derivations.md §1.5 / §8 T5.
 Config cubic_harmonic_config(double edge, double beta) {
   return periodic_config(edge, {"anisotropy.type=cubic_harmonic", fmt::format("anisotropy.normal.beta={}", beta),
                                 "bonds.stiffness_ratio=1e6", "grains.orientation=fixed"});
@@ -66,13 +66,13 @@ TEST(Anisotropy, T5_AffineZenerOnRandomFabric) {
     const Assembly a = build_assembly(cubic_harmonic_config(kLargeCell, beta));
     const CubicFit f = fit_cubic(crystal_frame(bond_network_affine_stiffness(a.system), a.system));
     EXPECT_NEAR(f.zener / t5_zener(beta), 1.0, 0.03) << "beta = " << beta;
-    // k_s = k_n / 1e6 leaves C44 - C12 = rho <K_s> / 6 ~ 1e-6 C11 (THEORY.md §1.4).
+    // k_s = k_n / 1e6 leaves C44 - C12 = rho <K_s> / 6 ~ 1e-6 C11 (docs/derivations.md §1.4).
     EXPECT_NEAR(f.C12, f.C44, 1e-5 * f.C11) << "beta = " << beta;
   }
 }
 
 // T5 through the probe: relaxation keeps the sign of the anisotropy, lowers C (the non-affine
-// correction -Xi^T H^+ Xi is negative semidefinite, THEORY.md §1.2) and breaks the Cauchy relation
+// correction -Xi^T H^+ Xi is negative semidefinite, docs/derivations.md §1.2) and breaks the Cauchy relation
 // in the direction §1.4 states (C44 drops more than C12): the relaxed random packing is NOT at
 // C12 = C44. Measured (485 elements): Z = 1.54 and 0.66, (C12 - C44)/C11 = 0.26 and 0.21.
 TEST(Anisotropy, T5_RelaxationOnRandomPacking) {
@@ -84,7 +84,7 @@ TEST(Anisotropy, T5_RelaxationOnRandomPacking) {
     // The probe's unrelaxed stress is the affine sum (central differences leave O(h^2) = 1e-10).
     EXPECT_LT((r.C_unrelaxed - affine).norm(), 1e-6 * affine.norm());
     EXPECT_LT(r.relax_residual, c.get_real("elastic.relax_tolerance"));
-    EXPECT_LT(r.asymmetry, 1e-6);  // energy-based model, THEORY.md §4 step 6
+    EXPECT_LT(r.asymmetry, 1e-6);  // energy-based model, docs/derivations.md §4 step 6
     // Fabric noise on Z is 0.03 (the isotropic case, test above at 2990 elements; 0.025 at 485).
     if (beta < 0)
       EXPECT_GT(r.crystal.zener, 1.03);
@@ -102,7 +102,7 @@ TEST(Anisotropy, T5_RelaxationOnRandomPacking) {
   }
 }
 
-// Rotating the crystal rotates its C (MODEL.md §4: the laws act on n_crystal = g n_sample). Noise:
+// Rotating the crystal rotates its C (docs/model.md §4: the laws act on n_crystal = g n_sample). Noise:
 // the same model on independent 485-element packings differs by ||dC||/||C|| = 0.08-0.15 (seeds 1-3),
 // the tolerance is 0.10 (0.07 measured here); the wrong rotation direction (g instead of g^T) misses
 // by 0.27.
@@ -124,7 +124,7 @@ TEST(Anisotropy, SingleCrystalRotationInvariance) {
   EXPECT_NEAR(rg.crystal.C44, r0.crystal.C44, 0.10 * r0.crystal.C44);
   EXPECT_LT(rg.crystal.residual, 0.05);            // 0.02-0.04 measured for the unrotated crystals
   EXPECT_GT(fit_cubic(rg.C_sample).residual, 0.1);  // the same C read in the sample frame is not cubic
-  // stiffness.json carries the same numbers (INTERFACE.md keys; doubles round-trip exactly).
+  // stiffness.json carries the same numbers (its documented keys; doubles round-trip exactly).
   const nlohmann::json j = nlohmann::json::parse(stiffness_json(rg));
   EXPECT_EQ(j["C_voigt_Pa"][4][2].get<double>(), rg.C_sample(4, 2));
   EXPECT_EQ(j["C11_Pa"].get<double>(), rg.crystal.C11);
@@ -138,8 +138,8 @@ TEST(Anisotropy, SingleCrystalRotationInvariance) {
 }
 
 // Polycrystal of 100 random grains vs the single crystal of the same model on the same packing
-// (THEORY.md §3). Affine limit (exact): C is linear in the bond stiffnesses and a boundary bond takes
-// the mean of both grains' values, so the polycrystal is the orientation average of the single
+// (docs/derivations.md §3). Affine limit (exact): C is linear in the bond stiffnesses and a boundary bond
+// takes the mean of both grains' values, so the polycrystal is the orientation average of the single
 // crystal: K equal, G = Voigt G of the crystal. Relaxed: K equal and G >= HS-, G below its own affine
 // value. Fabric noise on K and G between packings is 0.03 (1150 elements, seeds 1-2).
 // Grains of ~12 elements relax less than the single crystal (boundary bonds average the anisotropy
@@ -170,13 +170,13 @@ TEST(Anisotropy, PolycrystalHomogenisation) {
   RecordProperty("poly_G_over_HS_upper", fmt::format("{:.4f}", rp.iso.G / bounds.G_hs_upper));
 }
 
-// The Hashin–Shtrikman window (THEORY.md §3) at a grain size the pair model can relax in: 100 random
-// grains of about 270 elements each (a 27 000-element cell) against the single crystal of the same
+// The Hashin–Shtrikman window (docs/derivations.md §3) at a grain size the pair model can relax in: 100
+// random grains of about 270 elements each (a 27 000-element cell) against the single crystal of the same
 // model on the same packing. Packing noise at this cell, seeds 1-3: 0.43 % (1 sigma) on K and on G_HS+
 // of the single crystal; K of the polycrystal minus K of the single crystal +0.14, +0.08, +0.03 %, G
 // of the polycrystal +0.15, -0.01, +0.11 % beyond G_HS+ (this model's window is 0.12 % wide).
 // With grains.boundary_bonds = contact_grain every bond keeps one crystal's full anisotropy; the mean
-// rule of MODEL.md §4 makes boundary bonds less anisotropic, so the packing relaxes less there and the
+// rule of docs/model.md §4 makes boundary bonds less anisotropic, so the packing relaxes less there and the
 // polycrystal comes out stiffer than the bounds (K +0.8 %, G 0.8 % above G_HS+ on seed 1).
 TEST(Anisotropy, PolycrystalInsideHashinShtrikmanBounds) {
   const PairModel model = pair_family(AxisSet::u111, 2.0, 200e9, 2.5);
@@ -204,7 +204,8 @@ TEST(Anisotropy, PolycrystalInsideHashinShtrikmanBounds) {
 
 TEST(Anisotropy, MaterialTable) {
   point_at_source_data();
-  // Values of data/cubic_elastic_constants.csv (THEORY.md §1.7: Cu, Simmons & Wang / Hirth & Lothe).
+  // Values of data/cubic_elastic_constants.csv (docs/derivations.md §1.7: Cu, Simmons & Wang / Hirth &
+  // Lothe).
   const CubicTarget cu = material_constants("cu");
   EXPECT_DOUBLE_EQ(cu.C11, 168.4e9);
   EXPECT_DOUBLE_EQ(cu.C12, 121.4e9);
@@ -245,7 +246,8 @@ TEST(Anisotropy, FitReachesMaterialsInsideTheDomain) {
   }
 }
 
-// Out of reach: Au has C12/C44 = 3.7 (positive Cauchy pressure far beyond what relaxation gives, THEORY.md
+// Out of reach: Au has C12/C44 = 3.7 (positive Cauchy pressure far beyond what relaxation gives,
+// docs/derivations.md
 // §1.4, §1.7); Na has C12 < C44 but Z = 8.1. Both are reported unreachable, with the nearest point and
 // the reason.
 TEST(Anisotropy, FitMarksMaterialsOutsideTheDomain) {
@@ -269,8 +271,8 @@ TEST(Anisotropy, FitMarksMaterialsOutsideTheDomain) {
   }
 }
 
-// Every affine point of the map obeys the pairwise bound C12 <= C44 (THEORY.md eq. 1.3, exact for any
-// fabric); the probe point lies below its affine twin (relaxation, §1.2).
+// Every affine point of the map obeys the pairwise bound C12 <= C44 (docs/derivations.md eq. 1.3, exact for
+// any fabric); the probe point lies below its affine twin (relaxation, §1.2).
 TEST(Anisotropy, DomainMapObeysThePairwiseBound) {
   DomainOptions o;
   o.aspects = {0.5, 2.0, 8.0};
@@ -294,7 +296,7 @@ TEST(Anisotropy, DomainMapObeysThePairwiseBound) {
 
 // The whole reference table at the default probe cell (about 2 minutes on one core;
 // scripts/fit_all_materials.sh prints the table). Reached within 5 %: every material that meets the
-// pairwise model's necessary condition C12 <= C44 (THEORY.md §1.4) with a Zener ratio inside the
+// pairwise model's necessary condition C12 <= C44 (docs/derivations.md §1.4) with a Zener ratio inside the
 // range the fit's family reaches on this cell (0.69, Cr and NaCl, to 1.83, GaAs). Marked unreachable
 // with the reason named: positive Cauchy pressure beyond what relaxation gives (C12/C44 >= 2; the
 // nearest points found reach 1.0-1.8) and Zener ratios far outside that range (Li, Na, CuZn above 8,

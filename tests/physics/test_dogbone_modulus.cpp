@@ -100,7 +100,7 @@ TEST(DogboneModulus, SlowRunIsQuasiStaticAndItsGaugeCoreMatchesTheProbe) {
             << E_core / 1e9 << " GPa, whole dog-bone E " << E_run / 1e9 << " GPa (quasi-static limit "
             << E_static / 1e9 << " GPa)\n";
   EXPECT_NEAR(E_core / E_probe, 1.0, 0.10);
-  // Quasi-static (MODEL.md §6): the slope within 1 % of its rate-independent limit, the accuracy the
+  // Quasi-static (docs/model.md §6): the slope within 1 % of its rate-independent limit, the accuracy the
   // time-to-solution check asks of a curve when the rate is halved.
   EXPECT_NEAR(E_run / E_static, 1.0, 0.01);
 }

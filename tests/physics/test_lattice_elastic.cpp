@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Elastic constants of periodic lattices through the whole probe pipeline (±h affine strain,
-// relaxation, Love–Weber stress, central differences): THEORY.md §8 T1 and T15. For Bravais lattices
-// the affine result is exact, so the tolerance is the 1e-6 relative of §8.
+// relaxation, Love–Weber stress, central differences): docs/derivations.md §8 T1 and T15. For Bravais
+// lattices the affine result is exact, so the tolerance is the 1e-6 relative of §8.
 #include <gtest/gtest.h>
 
 #include "../support/systems.hpp"

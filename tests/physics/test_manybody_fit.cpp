@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
-// `demcp fit --model manybody` (THEORY.md §2.3) on the default random packing: every metal of the
+// `demcp fit --model manybody` (docs/derivations.md §2.3) on the default random packing: every metal of the
 // reference table within 2 % on C11, C12 and C44 and stable; a random Cu polycrystal of 100 grains
 // with the parameters the fit found for Cu (examples/copper/cu_polycrystal.yaml) inside the
-// Hashin–Shtrikman bounds (THEORY.md §3, §8 T11); an undamped run of the fitted crystal conserving energy.
+// Hashin–Shtrikman bounds (docs/derivations.md §3, §8 T11); an undamped run of the fitted crystal conserving
+// energy.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -70,7 +71,7 @@ void expect_metals_fitted(const std::vector<std::string>& ids) {
 // ratio C12/C44 up to 4.7), each fitted to 2 % and stable: about 3 minutes on 2 cores with the static probe.
 TEST(ManyBodyFit, EveryMetalOfTheTableWithinTwoPercent) { expect_metals_fitted({}); }
 
-// A random Cu polycrystal (THEORY.md §3, §8 T11: K 137.07 GPa, G_HS in [45.96, 49.45] GPa) with the
+// A random Cu polycrystal (docs/derivations.md §3, §8 T11: K 137.07 GPa, G_HS in [45.96, 49.45] GPa) with the
 // parameters of examples/copper/cu_polycrystal.yaml, which `demcp fit --model manybody --material cu`
 // found on an 8 000-element single-crystal cell. First the single crystal of those parameters on that
 // cell is Cu (each constant within the fit's 2 %), then 100 grains on a 27 000-element cell (270

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The many-body term through the time step (THEORY.md §2.3, §8 T2, T3): elastic constants from the
+// The many-body term through the time step (docs/derivations.md §2.3, §8 T2, T3): elastic constants from the
 // probe, a rotated grain, momentum and energy conservation, damaged elements, thread independence.
 #include <gtest/gtest.h>
 
@@ -132,7 +132,7 @@ TEST(ManyBodyPipeline, UndampedRunConservesEnergyToSecondOrder) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> nd(0.0, 1e-3);
   for (Vec3& v : s.elements.v) v = Vec3(nd(rng), nd(rng), nd(rng));
-  // Highest angular frequency √603.2 ≈ 24.6 (THEORY.md §2.3): dt = 0.02 is ω·dt ≈ 0.5.
+  // Highest angular frequency √603.2 ≈ 24.6 (docs/derivations.md §2.3): dt = 0.02 is ω·dt ≈ 0.5.
   const double duration = 0.02 * 5000;
   const double coarse = energy_drift(s, 0.02, duration);
   const double fine = energy_drift(s, 0.01, duration);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The many-body term under plastic flow (MODEL.md §4, §5). A bond that re-forms takes its current
+// The many-body term under plastic flow (docs/model.md §4, §5). A bond that re-forms takes its current
 // branch as the term's reference, so re-formation relaxes the term as it relaxes the pair bond: without
 // hardening the flow curve stays flat, as it does with the pair bonds alone. Were the term's reference
 // the assembly geometry, every slip would load it elastically: the stress then rose by 28 % between

@@ -306,7 +306,7 @@ TEST(Nimonic75, CalibratedModelStaysInTheReferenceBandToTenPercent) {
 TEST(Nimonic75, CalibratedModelStretchesPastThirtyPercentAndPeaksInTheReferenceBand) {
   // At twice the shipped rate (0.125 m/s, half the run time; its stress lies within 2 % of the shipped
   // rate's to 10 %), on to fracture: it must stretch past 30 % (the paper's specimens broke before 8 %)
-  // and its ultimate stress must lie in the reference's 560-630 MPa (../shared/reference/nimonic75.md,
+  // and its ultimate stress must lie in the reference's 560-630 MPa (docs/validation.md,
   // an estimate). Measured: ultimate 605 MPa at 30.2 %, fracture at 34.7 % (seed 1); 597 MPa at 28.0 %,
   // fracture at 47.2 % (seed 2).
   const Curve c = run_example("nimonic75", {"loading.velocity=0.125"});

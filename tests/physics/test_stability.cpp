@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The stability check (loading/stability.hpp) against the phonon spectra of THEORY.md §8 on the wave
-// vectors a periodic 4×4×4 FCC cell holds, q = 2π/(4a)·(h, k, l): the values below are the extremes
-// of the dynamical matrices of shared/physics/theory_checks.py (D_trans, D6) over that grid.
+// The stability check (loading/stability.hpp) against the phonon spectra of docs/derivations.md §8 on the
+// wave vectors a periodic 4×4×4 FCC cell holds, q = 2π/(4a)·(h, k, l): the values below are the extremes
+// of the translational and the 6-dof dynamical matrices over that grid, computed independently.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -76,7 +76,7 @@ TEST(Stability, CentralFccHighestModeIsTheXPoint) {
 
 TEST(Stability, ShearSpringsHighestModeIsTheUniformSpin) {
   // T8: k_s = k_n gives ω²_max = 40 k_n/m at Γ (all elements spinning together); the softest mode
-  // on this grid is 1.1812 (theory_checks D6).
+  // on this grid is 1.1812 (the 6-dof dynamical matrix).
   const StabilityReport r = check(fcc(1.0, 1.0));
   EXPECT_NEAR(r.lambda_max, 40.0, 1e-5);
   EXPECT_NEAR(r.lambda_min, 1.181212623, 1e-5);
@@ -85,7 +85,7 @@ TEST(Stability, ShearSpringsHighestModeIsTheUniformSpin) {
 
 TEST(Stability, BornLimitOfSecondNeighbourSofteningT4) {
   // T4: k2/k1 = −0.24 stable, −0.30 unstable; on this grid the softest translational mode of −0.30
-  // has ω² = −0.0142136 (theory_checks D_trans).
+  // has ω² = −0.0142136 (the translational dynamical matrix).
   const StabilityReport soft = check(fcc(1.0, 0.0, -0.24));
   EXPECT_TRUE(soft.stable) << "lambda_min " << soft.lambda_min;
   const StabilityReport unstable = check(fcc(1.0, 0.0, -0.30));
@@ -101,8 +101,8 @@ TEST(Stability, CopperLocalStrainModelWithRotationsIsStableT3) {
 
 TEST(Stability, CopperPairOnlyFitIsUnstableT3NegativeControl) {
   // T3 negative control: Cu by pairs only, k_n = 89.6, k_s = −14.2, plus the volumetric K' = 17.6,
-  // bend springs 0.1. theory_checks gives ω²_min = −521.7 on this grid with twist springs 0.1; here
-  // the twist spring is moment_factor · k_s J < 0.1, which can only lower the spectrum.
+  // bend springs 0.1. the 6-dof dynamical matrix gives ω²_min = −521.7 on this grid with twist springs 0.1;
+  // here the twist spring is moment_factor · k_s J < 0.1, which can only lower the spectrum.
   const StabilityReport r = check(copper_pair_only_t3());
   EXPECT_FALSE(r.stable);
   EXPECT_LT(r.lambda_min, -521.7);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Metrics of an engineering stress–strain curve from a tensile test (MODEL.md §8; INTERFACE.md
+// Metrics of an engineering stress–strain curve from a tensile test (docs/model.md §8;
 // summary.json keys youngs_modulus_Pa, yield_stress_0p2_Pa, ultimate_stress_Pa, strain_at_ultimate,
 // strain_at_fracture). Strain is dimensionless, stress in Pa; samples in loading order.
 // All functions throw std::invalid_argument when strain and stress differ in length.

@@ -2,8 +2,8 @@
 // The CPU back-end: the loops that run each stage of the time step over the state, with OpenMP.
 // Physics comes from the evaluators in bonds/ and dynamics/; this file decides only how to loop.
 // Small systems run serially (the `if` clauses): a parallel region costs more than a tiny loop.
-// Each loop writes to arrays indexed by its own loop variable, so 1 or N threads give the same bits
-// (STYLE.md B6): bonds are evaluated into bond-indexed outputs, then each element gathers its own.
+// Each loop writes to arrays indexed by its own loop variable, so 1 or N threads give the same bits:
+// bonds are evaluated into bond-indexed outputs, then each element gathers its own.
 #pragma once
 #include "demcp/dynamics/system.hpp"
 
@@ -11,7 +11,7 @@ namespace demcp::cpu {
 
 // Stage: evaluate every bond into bond-indexed outputs and flag bonds whose strength is exceeded.
 void evaluate_bonds(System& s);
-// Many-body term (THEORY.md §2.3; manybody_stage.cpp). Recomputes its data: when the adjacency
+// Many-body term (docs/derivations.md §2.3; manybody_stage.cpp). Recomputes its data: when the adjacency
 // changed, the bond slots, Ω_i and ΔC per grain; then the reference vectors (each bond's ref_branch,
 // its branch at its last (re)formation) and V_i⁻¹ over the intact bonds.
 // Does nothing (and frees the data) when manybody.type is none.
@@ -50,7 +50,7 @@ void damp_and_half_kick(System& s);
 void half_kick_and_drift(System& s);
 // Collects flagged bonds into s.events in id order.
 void collect_bond_events(System& s);
-// Rewiring stage (MODEL.md §5): collects into s.new_pairs, sorted by (i, j), every pair within the
+// Rewiring stage (docs/model.md §5): collects into s.new_pairs, sorted by (i, j), every pair within the
 // bonding gap that has no bond in any state (cell-grid search, serial: the order is fixed).
 void collect_rewiring_pairs(System& s);
 // Kinetic energy of all elements, translational and rotational (J), with the inertia the dynamics use

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The many-body stage (THEORY.md §2.3, MODEL.md §4): element terms in parallel over elements into
-// entry-indexed outputs, then a pass over bonds that turns them into pair forces, so each output is
-// written by one loop index only (STYLE.md B6).
+// The many-body stage (docs/derivations.md §2.3, docs/model.md §4): element terms in parallel over elements
+// into entry-indexed outputs, then a pass over bonds that turns them into pair forces, so each output is
+// written by one loop index only (deterministic on any thread count).
 #include <cmath>
 #include <stdexcept>
 
@@ -111,7 +111,8 @@ void refresh_manybody(System& s) {
   ManyBodyData& M = s.manybody;
   const BondAdjacency& adj = s.adjacency;
   for (std::uint32_t k = 0; k < adj.entries.size(); ++k) set_reference(M, s.bonds, adj.entries[k], k);
-  // V_i over the intact bonds; < 3 non-coplanar ones switch the element's term off (THEORY.md §2.3).
+  // V_i over the intact bonds; < 3 non-coplanar ones switch the element's term off (docs/derivations.md
+  // §2.3).
   for (std::size_t el = 0; el < s.elements.size(); ++el) precompute(s, el);
   M.changed.clear();
   M.stale = false;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Compression-only contact between unbonded touching elements (MODEL.md §3): off in the paper's cases;
+// Compression-only contact between unbonded touching elements (docs/model.md §3): off in the paper's cases;
 // when on, it keeps failed regions from interpenetrating. A linear spring on the overlap, with the
 // stiffness of a parallel bond of full radius, k = modulus π min(Ri,Rj)² / (Ri + Rj); no tension, no shear.
 #pragma once

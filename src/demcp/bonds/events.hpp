@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Bond events after the force evaluation: failure, reformation or permanent failure, and hardening
-// (MODEL.md §5). Applied serially in bond-id order, so results do not depend on the thread count.
+// (docs/model.md §5). Applied serially in bond-id order, so results do not depend on the thread count.
 #pragma once
 #include "demcp/dynamics/system.hpp"
 

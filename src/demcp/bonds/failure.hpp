@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Bond failure, reformation and hardening rules (MODEL.md §3 and §5), as small pure functions.
+// Bond failure, reformation and hardening rules (docs/model.md §3 and §5), as small pure functions.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -25,12 +25,12 @@ inline FailureMode failure_mode(const StrengthRules& rules, double sigma, double
 }
 
 // A failed bond re-forms while the pair is still close to its original bonded geometry: neither the gap
-// opening nor the accumulated slip at the contact exceeds delta_max (MODEL.md §5).
+// opening nor the accumulated slip at the contact exceeds delta_max (docs/model.md §5).
 inline bool may_reform(double gap_opening, double slip, double delta_max) {
   return std::max(gap_opening, slip) < delta_max;
 }
 
-// One hardening increment h of a shear strength τ_c: τ_c(1 + h) (MODEL.md §5), or with a saturation
+// One hardening increment h of a shear strength τ_c: τ_c(1 + h) (docs/model.md §5), or with a saturation
 // strength τ_sat > 0, τ_c(1 + h(1 − τ_c/τ_sat)): the increment vanishes as τ_c approaches τ_sat (a
 // Voce-like law), and a bond at or above τ_sat no longer hardens.
 inline double hardened_strength(double strength, double h, double saturation) {

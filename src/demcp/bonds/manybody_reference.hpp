@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The many-body term's reference vector of a bond (re)formed or created during a run (MODEL.md §4).
+// The many-body term's reference vector of a bond (re)formed or created during a run (docs/model.md §4).
 #pragma once
 #include "demcp/dynamics/system.hpp"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Building and maintaining the bond network (MODEL.md §2.4, §4, §5): which pairs are bonded, with which
+// Building and maintaining the bond network (docs/model.md §2.4, §4, §5): which pairs are bonded, with which
 // stiffness and strength, and the per-element bond lists the force gather walks.
 #pragma once
 #include <cstdint>
@@ -34,7 +34,7 @@ void create_bond_network(System& s);
 double bonding_cutoff(const System& s);
 
 // Whether elements i and j, branch vector x_j - x_i apart, are within the bonding gap: surface gap at
-// most bonds.gap_tolerance × their mean radius (MODEL.md §2.4; the same test at assembly and rewiring).
+// most bonds.gap_tolerance × their mean radius (docs/model.md §2.4; the same test at assembly and rewiring).
 bool within_bonding_gap(const System& s, std::uint32_t i, std::uint32_t j, const Vec3& branch);
 
 // The bond joining i < j in any state, from the adjacency, or no_bond.
@@ -58,7 +58,7 @@ void build_adjacency(System& s);
 // The per-element lists of n elements for bonds joining i[b] and j[b], each list in bond-id order.
 BondAdjacency bond_adjacency(std::size_t n, const std::vector<std::uint32_t>& i, const std::vector<std::uint32_t>& j);
 
-// Per-area stiffnesses of a bond along lab direction n between elements a and b (MODEL.md §4):
+// Per-area stiffnesses of a bond along lab direction n between elements a and b (docs/model.md §4):
 // k̄n = Ē/(Ra+Rb) times the direction factor; at a grain boundary as grains.boundary_bonds says
 // (Model::boundary_bonds).
 struct BondStiffness {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The linear parallel bond (Potyondy & Cundall 2004; MODEL.md §3, PAPER_NOTES.md §1.2):
+// The linear parallel bond (Potyondy & Cundall 2004; docs/model.md §3):
 // normal, shear, twist and bend springs between two spheres, with rim stresses for failure.
 // Normal force uses the total form F_n = k̄n A (l - l_rest) (exact, no drift); shear force and the
 // moments are incremental, with the stored vectors carried along with the rotating bond frame.
@@ -27,7 +27,7 @@ template <class T> [[gnu::always_inline]] inline BondSectionT<T> bond_section(co
   return {area, 0.25 * area * r2, 0.5 * area * r2};
 }
 
-// Bond radius R̄ = λ̄ min(Ri, Rj) (MODEL.md §3).
+// Bond radius R̄ = λ̄ min(Ri, Rj) (docs/model.md §3).
 template <class T> [[gnu::always_inline]] inline T bond_radius(double multiplier, const T& radius_i, const T& radius_j) {
   using std::min;
   return multiplier * min(radius_i, radius_j);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Rewiring (MODEL.md §5, beyond the paper): elements that come within the bonding gap during
+// Rewiring (docs/model.md §5, beyond the paper): elements that come within the bonding gap during
 // deformation form new bonds, as assembly would have bonded them. A pair that has a bond in any state
 // gets none: an intact or re-formable bond already joins it, and a permanently failed one stays broken
-// for good (MODEL.md §5), so cracks do not heal.
+// for good (docs/model.md §5), so cracks do not heal.
 #pragma once
 #include "demcp/dynamics/system.hpp"
 

@@ -2,7 +2,7 @@
 // The resolved run configuration: every key of the schema table (config/schema.hpp) with a typed
 // value, defaults filled in, and where each value came from so that errors point at the input line.
 // Reading YAML, --set overrides and writing the resolved config.yaml live here; laws read typed
-// parameter structs built from a Config, never YAML nodes (STYLE.md B7).
+// parameter structs built from a Config, never YAML nodes (the parameter table is the one source of keys).
 #pragma once
 #include <cstdint>
 #include <string>

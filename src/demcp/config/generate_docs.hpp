@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// docs/config.md rendered from the parameter table (STYLE.md B7); demcp_config_docs writes it.
+// docs/config.md rendered from the parameter table; demcp_config_docs writes it.
 #pragma once
 #include <string>
 

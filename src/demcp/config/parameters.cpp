@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Every configuration key, declared once (STYLE.md B7). Add a key by adding one entry below; the
+// Every configuration key, declared once. Add a key by adding one entry below; the
 // reader, --set, the resolved config.yaml and docs/config.md (regenerate it with
 // demcp_config_docs) follow from it. Fields in declaration order: key, type, unit, default_value,
 // min, max, min_exclusive, max_exclusive, list_length, choices, doc; a range left out is open.
@@ -19,7 +19,7 @@ const std::vector<ParamSpec>& parameter_table() {
 
       {.key = "packing.type", .type = choice, .default_value = "random",
        .choices = {"random", "sc", "fcc", "bcc", "file"},
-       .doc = "Element placement: random dense packing (MODEL.md §2), simple, face-centred or "
+       .doc = "Element placement: random dense packing (docs/model.md §2.1), simple, face-centred or "
               "body-centred cubic lattice, or read from packing.file."},
       {.key = "packing.file", .type = string, .default_value = "",
        .doc = "Packing read when packing.type is file: `x y z r` lines (Yade SpherePack export) or "
@@ -59,16 +59,16 @@ const std::vector<ParamSpec>& parameter_table() {
 
       {.key = "material.density", .type = real, .unit = "kg/m^3", .default_value = "8370",
        .min = 1, .max = 1e5,
-       .doc = "Mass density ρ; element mass m = ρ·4/3·πR³ (MODEL.md §1). The range spans every solid "
+       .doc = "Mass density ρ; element mass m = ρ·4/3·πR³ (docs/model.md §1). The range spans every solid "
               "(osmium, the densest, is 22 590); outside it the time step or the forces leave the "
               "floating-point range."},
 
       {.key = "bonds.gap_tolerance", .type = real, .default_value = "0.1", .min = 0,
        .doc = "Bonding gap g_b: pairs whose surface gap is at most this fraction of their mean "
-              "radius are bonded (MODEL.md §2)."},
+              "radius are bonded (docs/model.md §2.4)."},
       {.key = "bonds.radius_multiplier", .type = real, .default_value = "0.9", .min = 0,
        .max = 1, .min_exclusive = true,
-       .doc = "λ̄: bond radius R̄ = λ̄·min(R_i, R_j) (MODEL.md §3)."},
+       .doc = "λ̄: bond radius R̄ = λ̄·min(R_i, R_j) (docs/model.md §3)."},
       {.key = "bonds.modulus", .type = real, .unit = "Pa", .default_value = "200e9", .min = 0,
        .min_exclusive = true,
        .doc = "Bond modulus Ē (PFC emod): normal stiffness per unit area k̄_n = Ē/(R_i + R_j)."},
@@ -81,7 +81,7 @@ const std::vector<ParamSpec>& parameter_table() {
       {.key = "bonds.moment_contribution", .type = real, .default_value = "1.0", .min = 0,
        .max = 1,
        .doc = "β̄: weight of the bending and twisting moments in the rim stresses σ and τ "
-              "(MODEL.md §3)."},
+              "(docs/model.md §3)."},
       {.key = "bonds.tensile_strength", .type = real, .unit = "Pa", .default_value = "1.5e9",
        .min = 0, .max = 1e13, .min_exclusive = true,
        .doc = "σ_c: a bond breaks in tension when its rim stress σ ≥ σ_c (at most 10 TPa, a hundred "
@@ -99,13 +99,13 @@ const std::vector<ParamSpec>& parameter_table() {
        .doc = "Let bonds fail in shear."},
       {.key = "bonds.reform", .type = boolean, .default_value = "true",
        .doc = "Re-create a failed bond at once, stress-free, while the pair is within "
-              "reform_limit of its bonded geometry (the paper's plasticity, MODEL.md §5)."},
+              "reform_limit of its bonded geometry (the paper's plasticity, docs/model.md §5)."},
       {.key = "bonds.reform_limit", .type = real, .default_value = "0.1", .min = 0,
        .doc = "δ_max as a fraction of the pair's mean radius: a failed bond further from its "
               "bonded geometry stays broken for good."},
       {.key = "bonds.rewiring", .type = boolean, .default_value = "false",
        .doc = "Bond elements that come within the bonding gap during deformation (beyond the "
-              "paper, MODEL.md §5): stress-free at creation, with the stiffness of their direction "
+              "paper, docs/model.md §5): stress-free at creation, with the stiffness of their direction "
               "in the crystal frame; pairs with a bond in any state, even one failed for good, "
               "get none."},
       {.key = "bonds.rewiring_interval", .type = integer, .default_value = "50", .min = 1, .max = 1e9,
@@ -122,7 +122,7 @@ const std::vector<ParamSpec>& parameter_table() {
       {.key = "anisotropy.type", .type = choice, .default_value = "none",
        .choices = {"none", "spheroid", "cubic_harmonic"},
        .doc = "Bond stiffness against direction in the crystal frame: isotropic, spheroid "
-              "distributions (paper Fig. 3) or k̄(n) = k̄₀[1 + β(n₁⁴+n₂⁴+n₃⁴ − 3/5)] (MODEL.md §4)."},
+              "distributions (paper Fig. 3) or k̄(n) = k̄₀[1 + β(n₁⁴+n₂⁴+n₃⁴ − 3/5)] (docs/model.md §4)."},
       {.key = "anisotropy.normal.axes", .type = choice, .default_value = "100",
        .choices = {"100", "111"},
        .doc = "Normal stiffness: spheroids along the 3 <100> axes (Zener ratio below 1) or the 4 "
@@ -130,7 +130,7 @@ const std::vector<ParamSpec>& parameter_table() {
       {.key = "anisotropy.normal.profile", .type = choice, .default_value = "lobe",
        .choices = {"lobe", "centred"},
        .doc = "Normal stiffness: spheroids touching the origin (lobes) or centred on it "
-              "(PAPER_NOTES.md §2.3)."},
+              "(docs/model.md §4)."},
       {.key = "anisotropy.normal.combine", .type = choice, .default_value = "max",
        .choices = {"max", "sum"},
        .doc = "Normal stiffness: the envelope (max) or the sum of the spheroids."},
@@ -148,7 +148,7 @@ const std::vector<ParamSpec>& parameter_table() {
       {.key = "anisotropy.shear.profile", .type = choice, .default_value = "lobe",
        .choices = {"lobe", "centred"},
        .doc = "Shear stiffness: spheroids touching the origin (lobes) or centred on it "
-              "(PAPER_NOTES.md §2.3)."},
+              "(docs/model.md §4)."},
       {.key = "anisotropy.shear.combine", .type = choice, .default_value = "max",
        .choices = {"max", "sum"},
        .doc = "Shear stiffness: the envelope (max) or the sum of the spheroids."},
@@ -180,7 +180,7 @@ const std::vector<ParamSpec>& parameter_table() {
       {.key = "grains.boundary_bonds", .type = choice, .default_value = "mean",
        .choices = {"mean", "contact_grain"},
        .doc = "Direction law of a bond between two grains: mean, the mean of both grains' factors "
-              "(MODEL.md §4); contact_grain, the factors of the grain whose element centre is nearer "
+              "(docs/model.md §4); contact_grain, the factors of the grain whose element centre is nearer "
               "the bond's contact point (the smaller element), so every bond keeps a crystal's full "
               "anisotropy. A polycrystal's relaxed K and G reach the single crystal's and the "
               "Hashin-Shtrikman bounds with contact_grain; mean makes them about 1 % stiffer at 80-270 "
@@ -191,7 +191,7 @@ const std::vector<ParamSpec>& parameter_table() {
 
       {.key = "hardening.scheme", .type = choice, .default_value = "none",
        .choices = {"none", "self", "neighbour", "next_nearest", "exponential"},
-       .doc = "Shear-strength increase τ_c ← τ_c(1 + h) on each reformation (MODEL.md §5): none, "
+       .doc = "Shear-strength increase τ_c ← τ_c(1 + h) on each reformation (docs/model.md §5): none, "
               "the reformed bond only, also its neighbours, also theirs, or decaying with distance."},
       {.key = "hardening.self_increment", .type = real, .default_value = "0.016", .min = 0, .max = 1,
        .doc = "h_self: increase of the reformed bond (self, neighbour and next_nearest schemes); at "
@@ -211,34 +211,35 @@ const std::vector<ParamSpec>& parameter_table() {
        .max = 1e13,
        .doc = "τ_sat of a Voce-like saturation, every scheme: each increase becomes "
               "τ_c ← τ_c(1 + h(1 − τ_c/τ_sat)), so shear strengths approach τ_sat and the flow stress "
-              "levels off; 0 means none (MODEL.md §5 as written)."},
+              "levels off; 0 means none (the paper's law, docs/model.md §5)."},
 
       {.key = "manybody.type", .type = choice, .default_value = "none",
        .choices = {"none", "volumetric", "local_strain"},
        .doc = "Many-body correction on each element's best-fit local strain: none, the volumetric "
-              "term ½K_vΩθ² (THEORY.md §2.2) or the full ΔC (§2.3)."},
+              "term ½K_vΩθ² (docs/derivations.md §2.2) or the full ΔC (§2.3)."},
       {.key = "manybody.K_v", .type = real, .unit = "Pa", .default_value = "0", .min = 0,
        .doc = "K_v of the volumetric term ΔC = K_v I⊗I (local_strain adds it to its cubic ΔC too); it "
               "adds K_v to C11 and C12 and nothing to C44."},
       {.key = "manybody.dC11", .type = real, .unit = "Pa", .default_value = "0",
        .doc = "ΔC11 of the cubic ΔC of local_strain, in the crystal frame (rotated into each grain); "
-              "it adds to C11. For an FCC packing with k_n + k_s = a·C44: C11 − 2C44 (THEORY.md §2.3)."},
+              "it adds to C11. For an FCC packing with k_n + k_s = a·C44: C11 − 2C44 "
+              "(docs/derivations.md §2.3)."},
       {.key = "manybody.dC12", .type = real, .unit = "Pa", .default_value = "0",
        .doc = "ΔC12 of local_strain (crystal frame); it adds to C12. FCC packing: C12 − (k_n − k_s)/a."},
       {.key = "manybody.dC44", .type = real, .unit = "Pa", .default_value = "0",
        .doc = "ΔC44 of local_strain (crystal frame); it adds to C44. ΔC may be indefinite: the pair "
-              "bonds must carry the modes the local strain cannot see (THEORY.md §2.3)."},
+              "bonds must carry the modes the local strain cannot see (docs/derivations.md §2.3)."},
 
       {.key = "dynamics.damping", .type = real, .default_value = "0.7", .min = 0, .max = 1,
        .max_exclusive = true,
        .doc = "α of the PFC local damping F_d = −α|F|sign(v), per component of forces and "
-              "moments (MODEL.md §6)."},
+              "moments (docs/model.md §6)."},
       {.key = "dynamics.viscous_damping", .type = real, .unit = "1/s", .default_value = "0", .min = 0,
        .doc = "Viscous damping rate c: each element feels F = −c m v and M = −c I ω, on top of "
               "local damping; 0 switches it off."},
       {.key = "dynamics.safety_factor", .type = real, .default_value = "0.5", .min = 0, .max = 1,
        .min_exclusive = true,
-       .doc = "Time step as a fraction of the critical step (THEORY.md §6)."},
+       .doc = "Time step as a fraction of the critical step (docs/derivations.md §6)."},
       {.key = "dynamics.timestep", .type = real, .unit = "s", .default_value = "0", .min = 0,
        .doc = "Fixed time step; 0 means safety_factor × the critical step. A step above the "
               "critical one is refused unless allow_unstable_timestep is set."},
@@ -247,7 +248,7 @@ const std::vector<ParamSpec>& parameter_table() {
               "will most likely blow up (exit 3)."},
       {.key = "dynamics.density_scaling", .type = boolean, .default_value = "false",
        .doc = "Scale each element's mass and inertia so its critical step equals target_timestep "
-              "(quasi-static runs only, THEORY.md §6)."},
+              "(quasi-static runs only, docs/derivations.md §6)."},
       {.key = "dynamics.target_timestep", .type = real, .unit = "s", .default_value = "0",
        .min = 0,
        .doc = "Time step that density scaling aims at; it must be set when density_scaling is on."},
@@ -290,7 +291,7 @@ const std::vector<ParamSpec>& parameter_table() {
        .min_exclusive = true,
        .doc = "Warn (once, on stderr and in summary.json) when the unbalanced-force ratio of a record "
               "after the start-up ramp exceeds this: inertia then carries that fraction of the bond "
-              "forces and the curve depends on the loading rate (MODEL.md §6)."},
+              "forces and the curve depends on the loading rate (docs/model.md §6)."},
       {.key = "checks.escape_margin", .type = real, .default_value = "0.5", .min = 0,
        .min_exclusive = true,
        .doc = "Warn when a free element is farther than this fraction of the specimen's largest "
@@ -307,7 +308,7 @@ const std::vector<ParamSpec>& parameter_table() {
               "per grain to relax as a continuum does."},
       {.key = "elastic.strain", .type = real, .default_value = "1e-5", .min = 0, .max = 1e-2,
        .min_exclusive = true,
-       .doc = "Amplitude h of the ±h affine strains of the elastic probe (THEORY.md §4): a small "
+       .doc = "Amplitude h of the ±h affine strains of the elastic probe (docs/derivations.md §4): a small "
               "strain, at most 1 %; `demcp elastic` warns when the response at ±h is not linear."},
       {.key = "elastic.relax_tolerance", .type = real, .default_value = "1e-8", .min = 0,
        .min_exclusive = true,

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The parameter schema: every configuration key declared once, with type, SI unit, default,
-// allowed range and a sentence of documentation (STYLE.md B7). The YAML reader, the --set
+// allowed range and a sentence of documentation. The YAML reader, the --set
 // overrides, the resolved config.yaml and docs/config.md are all driven by this one table.
 #pragma once
 #include <limits>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Bond store: one array per field. Bond b joins elements i[b] < j[b]; its branch vector is
 // x[j] - x[i] + H * image[b] (the image shift is non-zero only across a periodic boundary).
-// Every bond keeps its full history (MODEL.md §3, §5), so a checkpoint of these arrays restarts exactly.
+// Every bond keeps its full history (docs/model.md §3, §5), so a checkpoint of these arrays restarts exactly.
 // What follows from other fields is not stored (memory is the limit of large runs, docs/performance.md):
 // the bond radius λ̄ min(Ri, Rj), the normal force kn A (|branch_prev| - rest_length) and the torque on j
 // (bond_radius, bond_normal_force, torque_on_j in bonds/parallel_bond.hpp).
@@ -27,7 +27,7 @@ struct Bonds {
   // History.
   std::vector<double> rest_length;   // branch length at the last (re)formation (m)
   std::vector<Vec3> ref_branch;      // branch vector at the last (re)formation (m): the many-body
-                                     // term's reference for this bond (MODEL.md §4)
+                                     // term's reference for this bond (docs/model.md §4)
   std::vector<Vec3> branch_prev;     // branch vector at the last evaluation (m)
   std::vector<Vec3> fs;              // shear force on j (N)
   std::vector<double> mt;            // twisting moment on j about n (N m)
@@ -43,7 +43,7 @@ struct Bonds {
   std::size_t size() const { return i.size(); }
 };
 
-// Totals of bond events over a run (MODEL.md §5).
+// Totals of bond events over a run (docs/model.md §5).
 struct BondCounters {
   std::uint64_t broken_tension = 0;
   std::uint64_t broken_shear = 0;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Element store: one array per field (structure of arrays), indexed by element index.
-// Elements are spheres (MODEL.md §1); the index order is the spatial (Morton) order set at assembly.
+// Elements are spheres (docs/model.md §1); the index order is the spatial (Morton) order set at assembly.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -9,7 +9,7 @@
 
 namespace demcp {
 
-// What moves an element: the integrator, or a grip at prescribed velocity (MODEL.md §7).
+// What moves an element: the integrator, or a grip at prescribed velocity (docs/model.md §7).
 enum class Motion : std::uint8_t { free = 0, grip_bottom = 1, grip_top = 2 };
 
 struct Elements {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Affine (Voigt / Cauchy-Born) stiffness of a set of pair bonds, THEORY.md eq. (1.1): the exact C of a
-// Bravais lattice and the unrelaxed upper estimate of a random packing. Used to fit direction laws.
+// Affine (Voigt / Cauchy-Born) stiffness of a set of pair bonds, docs/derivations.md eq. (1.1): the exact C
+// of a Bravais lattice and the unrelaxed upper estimate of a random packing. Used to fit direction laws.
 #pragma once
 #include <span>
 

@@ -28,7 +28,7 @@ Isotropic isotropic_projection(const Mat6& C) {
 
 namespace {
 
-// THEORY.md §3 unified formula: the effective shear modulus for a comparison medium (K, G0).
+// docs/derivations.md §3 unified formula: the effective shear modulus for a comparison medium (K, G0).
 // G0 = min(G1, G2) gives HS-, G0 = max(G1, G2) gives HS+, the fixed point G = G_eff(G) is self-consistent.
 double comparison_medium_shear(double K, double G1, double G2, double G0) {
   const double g_star = G0 * (9.0 * K + 8.0 * G0) / (6.0 * (K + 2.0 * G0));

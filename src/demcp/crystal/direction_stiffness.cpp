@@ -20,7 +20,7 @@ const std::array<Vec3, 4> kAxes111{Vec3(kInvSqrt3, kInvSqrt3, kInvSqrt3), Vec3(-
                                    Vec3(kInvSqrt3, -kInvSqrt3, kInvSqrt3), Vec3(kInvSqrt3, kInvSqrt3, -kInvSqrt3)};
 
 // Radius along n of one spheroid on axis u, with c = |n.u| (so +-u give the same value) and
-// s^2 = 1 - c^2 (PAPER_NOTES.md §2.3):
+// s^2 = 1 - c^2 (docs/model.md §4):
 //   lobe    rho = 2 a_i a_j^2 c / (a_j^2 c^2 + a_i^2 s^2)   (ray from the origin to the far surface of a
 //                                                          spheroid centred at a_i u)
 //   centred rho = a_i a_j / sqrt(a_j^2 c^2 + a_i^2 s^2)
@@ -74,7 +74,8 @@ DirectionLaw make_spheroid_law(const SpheroidDistribution& d) {
   return SpheroidDirection{d, 1.0 / spheroid_mean(d)};
 }
 
-// n1^4 + n2^4 + n3^4 ranges over [1/3, 1], so the factor stays >= 0 iff -5/2 <= beta <= 15/4 (THEORY.md §1.5).
+// n1^4 + n2^4 + n3^4 ranges over [1/3, 1], so the factor stays >= 0 iff -5/2 <= beta <= 15/4
+// (docs/derivations.md §1.5).
 DirectionLaw make_cubic_harmonic_law(double beta) {
   if (!(beta >= -2.5 && beta <= 3.75))
     throw InputError(fmt::format(

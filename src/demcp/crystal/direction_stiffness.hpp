@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Direction-dependent bond stiffness (MODEL.md §4, PAPER_NOTES.md §2.3): the factor by which a bond's
+// Direction-dependent bond stiffness (docs/model.md §4): the factor by which a bond's
 // per-area stiffness k is multiplied, given the bond's unit direction n in the grain's CRYSTAL frame
 // (n = g * n_sample). Every law is invariant under the 48 cubic operations and under n -> -n, and is
 // normalised so that its spherical mean is 1, i.e. k is the mean stiffness over directions.
@@ -14,7 +14,7 @@ enum class AxisSet { u100, u111 };           // 3 spheroids along <100> (Z < 1) 
 enum class SpheroidProfile { lobe, centred };  // lobe: spheroid touching the origin; centred: centred on it
 enum class Combiner { max, sum };            // envelope of the spheroids, or their sum
 
-// Spheroid distribution of the paper's Fig. 3 as reconstructed in PAPER_NOTES.md §2.3: semi-axis a_i
+// Spheroid distribution of the paper's Fig. 3 as reconstructed in docs/model.md §4: semi-axis a_i
 // along each axis, a_j across it (only eta = a_i / a_j matters after normalisation).
 struct SpheroidDistribution {
   AxisSet axes;

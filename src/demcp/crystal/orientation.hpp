@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Crystal orientations in the DAMASK / Rowenhorst et al. (MSMSE 23, 083501, 2015) convention
-// (ECOSYSTEM.md §1.3, MODEL.md §2.3): right-handed frames, passive rotations, Bunge ZXZ Euler angles,
-// quaternion stored (w, x, y, z) with w >= 0, P = -1. Angles are in radians.
+// (Rowenhorst et al. 2015, docs/model.md §2.3): right-handed frames, passive rotations, Bunge ZXZ Euler
+// angles, quaternion stored (w, x, y, z) with w >= 0, P = -1. Angles are in radians.
 #pragma once
 #include <cstdint>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The Model: what is simulated (laws and their parameters), immutable during a run (STYLE.md B3).
+// The Model: what is simulated (laws and their parameters), immutable during a run.
 // How it is computed lives in backend/; the order of one time step lives in dynamics/step.cpp.
 #pragma once
 #include <cstdint>
@@ -23,7 +23,7 @@ struct BondModel {
   bool reform = true;
   double reform_limit = 0.3;       // δ_max as a fraction of the pair's mean radius
   double gap_tolerance = 0.1;      // bonding gap as a fraction of the pair's mean radius
-  bool rewiring = false;           // bond pairs that come within the gap during deformation (MODEL.md §5)
+  bool rewiring = false;           // bond pairs that come within the gap during deformation (docs/model.md §5)
   int rewiring_interval = 50;      // steps between rewiring searches
 };
 
@@ -51,7 +51,7 @@ struct ContactModel {
 
 enum class ManyBodyType : std::uint8_t { none, volumetric, local_strain };
 
-// Per-element energy on the best-fit local strain (THEORY.md §2.3, MODEL.md §4):
+// Per-element energy on the best-fit local strain (docs/derivations.md §2.3, docs/model.md §4):
 // ΔC = K_v I⊗I + (local_strain only) cubic(dC11, dC12, dC44) in the crystal frame, rotated into each
 // grain's sample frame at assembly.
 struct ManyBodyModel {
@@ -69,10 +69,10 @@ struct Model {
   DampingModel damping;
   ContactModel contact;
   ManyBodyModel manybody;
-  DirectionLaw normal_law;  // direction factor of k̄n in the crystal frame (MODEL.md §4)
+  DirectionLaw normal_law;  // direction factor of k̄n in the crystal frame (docs/model.md §4)
   DirectionLaw shear_law;   // direction factor of k̄s
   std::vector<Mat3> grain_g;  // per grain: sample -> crystal rotation g
-  // A bond between two grains: the mean of both grains' direction factors (MODEL.md §4), or the
+  // A bond between two grains: the mean of both grains' direction factors (docs/model.md §4), or the
   // factors of the grain of the element whose centre is nearer the bond's contact point.
   enum class BoundaryBonds : std::uint8_t { mean, contact_grain } boundary_bonds = BoundaryBonds::mean;
   double density = 8370.0;

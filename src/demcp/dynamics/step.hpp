@@ -12,7 +12,7 @@ void evaluate_forces(System& s, bool measure);
 // One time step of velocity Verlet; the order of work is in the body (docs/ARCHITECTURE.md).
 void step(System& s, bool measure);
 
-// Critical time step estimate from per-element stiffness sums (THEORY.md §6):
+// Critical time step estimate from per-element stiffness sums (docs/derivations.md §6):
 // √2 · min_i min(√(m_i/K_tr,i), √(I_i/K_rot,i)), exact for FCC bonded spheres (T8). K_tr includes
 // the many-body term's bound (cpu::add_manybody_stiffness), so refresh_manybody must be current.
 // With contact on, every bond's normal spring counts at least the contact's stiffness and a failed

@@ -31,11 +31,11 @@ struct StepMeasures {
   double mean_unbalanced_force = 0;  // over free elements, of unbalanced_magnitude (N)
   double mean_bond_force = 0;        // over intact bonds (N)
 
-  // The quasi-static measure (MODEL.md §6): mean unbalanced force over mean bond force.
+  // The quasi-static measure (docs/model.md §6): mean unbalanced force over mean bond force.
   double unbalanced_ratio() const { return mean_bond_force > 0 ? mean_unbalanced_force / mean_bond_force : 0.0; }
 };
 
-// Precomputed data and scratch of the many-body term (THEORY.md §2.3), empty when it is off.
+// Precomputed data and scratch of the many-body term (docs/derivations.md §2.3), empty when it is off.
 // Per adjacency entry k (element e, bond b): the reference vector X_active from e to the other end of b,
 // ± the bond's ref_branch (its branch at its last (re)formation), zero once b has failed (a zero vector
 // adds nothing to V, W or the forces, so failed bonds drop out without reordering); and e's term's
@@ -54,7 +54,7 @@ struct ManyBodyData {
 
 inline constexpr std::uint32_t no_bond = 0xffffffffu;
 
-// Compression-only contact candidates (MODEL.md §3): a Verlet list of near pairs, rebuilt when any
+// Compression-only contact candidates (docs/model.md §3): a Verlet list of near pairs, rebuilt when any
 // element has moved half the skin since the last build.
 struct ContactList {
   std::vector<PairCandidate> pairs;   // sorted by (i, j)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Restart files: everything a run needs to continue bit-for-bit (ECOSYSTEM.md §1.6), as one binary,
+// Restart files: everything a run needs to continue bit-for-bit, as one binary,
 // little-endian, versioned file with a CRC-32 over its content, written atomically (atomic_file.hpp).
 //
 // Format version 3, in file order (u8/u16/u32/u64/i8/i32 little-endian integers, f64 IEEE 754):

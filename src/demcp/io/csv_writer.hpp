@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The stress-strain curve file (INTERFACE.md, "Files a run writes"): a header line, then one row per
+// The stress-strain curve file (docs/outputs.md): a header line, then one row per
 // record. Each row is one write(2) of the whole line, so a killed run leaves only complete rows; a
 // torn last line (disk full) has no newline and truncate_csv_after_step drops it.
 #pragma once

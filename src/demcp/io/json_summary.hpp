@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Machine-written run metadata (summary.json, stiffness.json, fit.json; INTERFACE.md): pretty-printed
+// Machine-written run metadata (summary.json, stiffness.json, fit.json; docs/outputs.md): pretty-printed
 // JSON written atomically. Quantities that do not exist (strain_at_fracture without a fracture) are
 // NaN in the engine and null in the file.
 #pragma once

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// ParaView output (ECOSYSTEM.md §1.2): one VTK XML UnstructuredGrid (.vtu) per frame, elements as
+// ParaView output: one VTK XML UnstructuredGrid (.vtu) per frame, elements as
 // VTK_VERTEX cells and bonds as VTK_LINE cells in the same file, plus a .pvd collection that lists
 // the frames with their times. Independent of the engine's stores: it takes plain arrays.
 #pragma once

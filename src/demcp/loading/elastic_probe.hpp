@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The elastic probe (MODEL.md §7, THEORY.md §4): a periodic cell, ±h affine strain in each of the six
-// Voigt components, static relaxation (conjugate gradient on the linearised problem,
+// The elastic probe (docs/model.md §7, docs/derivations.md §4): a periodic cell, ±h affine strain in each of
+// the six Voigt components, static relaxation (conjugate gradient on the linearised problem,
 // loading/linear_response.hpp), Love–Weber stress, central differences give the 6×6 stiffness C.
 #pragma once
 #include "demcp/core/math.hpp"
@@ -9,7 +9,7 @@
 namespace demcp {
 
 // Love–Weber stress (1/V) Σ_b f_b ⊗ l_b over all bonds of the last force evaluation, symmetrised
-// (THEORY.md §1.1); tension positive. V is the periodic cell's volume.
+// (docs/derivations.md §1.1); tension positive. V is the periodic cell's volume.
 Mat3 love_weber_stress(const System& s);
 
 // Strain tensor of Voigt component J (0..5: 11,22,33,23,13,12) with engineering shear value h.
@@ -36,7 +36,7 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
 
 // Scales element inertia up so every element's own critical step is at least dt / safety: a
 // quasi-static problem's answer does not depend on mass, and equal local steps relax it fastest
-// (THEORY.md §6).
+// (docs/derivations.md §6).
 void scale_inertia_to_timestep(System& s, double dt, double safety);
 
 }  // namespace demcp

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Linear stability of a system at rest (THEORY.md §2.3 "stability rule", §8 T3 and T4): the extreme
+// Linear stability of a system at rest (docs/derivations.md §2.3 "stability rule", §8 T3 and T4): the extreme
 // eigenvalues of the mass-weighted Hessian A = M^-1/2 H M^-1/2 over translations and rotations of the
 // free elements. A negative eigenvalue is a mode whose amplitude grows exponentially: the parameters
 // (a negative part of ΔC not carried by the pair bonds, negative springs) describe no stable solid.

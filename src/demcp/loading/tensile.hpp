@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The tensile test (MODEL.md §7): grip regions at fixed opposite axial velocities, stress from the grip
+// The tensile test (docs/model.md §7): grip regions at fixed opposite axial velocities, stress from the grip
 // reaction over the initial minimum gauge area, strain from a gauge extensometer and from the grips.
 #pragma once
 #include <cstdint>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Many-body local-strain correction of one element (THEORY.md §2.3, eq. 2.3): an energy
+// Many-body local-strain correction of one element (docs/derivations.md §2.3, eq. 2.3): an energy
 // E_i = ½ Ω_i E:ΔC:E on the Green–Lagrange strain of the best-fit deformation gradient F_i of its
 // bonded neighbours, added to the pair bonds so that C_eff = C_pair + ΔC under affine strain on any
 // packing. Finite-strain form; E_i is invariant under rigid rotation of the deformed neighbourhood.
@@ -14,7 +14,7 @@ struct ManyBodyPrecompute {
   bool valid;  // false: < 3 neighbours or coplanar ones, and the element then contributes nothing
 };
 
-// V_i⁻¹ of the reference bond vectors, with the degeneracy test of local_strain (THEORY.md §5):
+// V_i⁻¹ of the reference bond vectors, with the degeneracy test of local_strain (docs/derivations.md §5):
 // recompute it over the intact bonds whenever a bond of the element breaks or reforms.
 ManyBodyPrecompute manybody_precompute(const Vec3* X, int count);
 
@@ -41,14 +41,14 @@ Mat3 polar_rotation(const Mat3& F);
 double strain_eigenvalue_bound(const Mat6& dC);
 
 // Translational stiffness bound of one element's term at its reference (the time-step estimate's
-// share of it, THEORY.md §2.3 and §6): with g_j = V⁻¹ X_j, g_i = −Σ_j g_j, the 3×3 blocks of the
+// share of it, docs/derivations.md §2.3 and §6): with g_j = V⁻¹ X_j, g_i = −Σ_j g_j, the 3×3 blocks of the
 // term's Hessian obey |H_ab| <= Ω λ |g_a| |g_b|, so its Gershgorin row sums are Ω λ |g_a| Σ_b |g_b|.
 // Writes half of each row sum (the convention of the pair sums, whose row sum is twice the diagonal)
 // into k_neighbours[j] and returns the element's own. Zero for an invalid precompute. No allocation.
 double manybody_stiffness_bound(const Vec3* X, int count, const ManyBodyPrecompute& pre, double omega,
                                 double lambda, double* k_neighbours);
 
-// ΔC = K_v I⊗I (THEORY.md §2.2–2.3): E_i = ½ K_v Ω_i (tr E)², the volumetric term exact under
+// ΔC = K_v I⊗I (docs/derivations.md §2.2–2.3): E_i = ½ K_v Ω_i (tr E)², the volumetric term exact under
 // affine strain on any packing. Its eigenvalues are 3K_v and 0 (five times), so it is positive
 // semi-definite for K_v ≥ 0 and cannot destabilise the pair model.
 Mat6 volumetric_dC(double K_v);

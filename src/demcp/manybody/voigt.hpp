@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Voigt ↔ tensor for symmetric 3×3 strain and stress, in the order of INTERFACE.md
+// Voigt ↔ tensor for symmetric 3×3 strain and stress, in the order of stiffness.json
 // (11, 22, 33, 23, 13, 12) with engineering shear: the strain vector carries 2E23, 2E13, 2E12 and
 // the stress vector S23, S13, S12. With this pair, S_ij = C_ijkl E_kl reads s = C e for the 6×6
 // Voigt stiffness C, and E:C:E = eᵀ C e. Rotating stiffnesses is crystal/'s job.

@@ -86,7 +86,7 @@ Packing random_packing(const RandomPackingParams& p) {
   // Grow from 60 % of full size in 20 stages, relaxing at each, then relax at full size for at most
   // 50 more sweeps (or until the largest overlap is below 0.5 % of the contact distance). Near jamming a
   // few pairs keep overlaps of a few per cent; bonds are made stress-free at the packed geometry, so
-  // these residual overlaps (MODEL.md §2.1) carry no force.
+  // these residual overlaps (docs/model.md §2.1) carry no force.
   const int stages = 20;
   for (int g = 0; g <= stages; ++g) {
     const double scale = 0.6 + 0.4 * g / stages;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Sphere packings (MODEL.md §2.1): random dense packing in a periodic box, regular lattices, and
+// Sphere packings (docs/model.md §2.1): random dense packing in a periodic box, regular lattices, and
 // packings read from other codes' files. A packing is geometry only; bonding happens later.
 #pragma once
 #include <cstdint>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Specimen shapes carved from a packing (MODEL.md §2.2). The tensile axis is z; z = 0 is mid-length.
+// Specimen shapes carved from a packing (docs/model.md §2.2). The tensile axis is z; z = 0 is mid-length.
 #pragma once
 #include <vector>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// From a configuration to a ready System (MODEL.md §2): packing, specimen, grains, bonds, time step.
+// From a configuration to a ready System (docs/model.md §2): packing, specimen, grains, bonds, time step.
 #pragma once
 #include "demcp/config/config.hpp"
 #include "demcp/dynamics/system.hpp"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The standard throughput problem behind `demcp bench` (INTERFACE.md): a random dense packing carved
+// The standard throughput problem behind `demcp bench`: a random dense packing carved
 // into an open box, bonded with all four bond motions, local damping 0.7, pulled at its grips.
 // Set-up and the timed steps are reported apart (docs/performance.md).
 #pragma once
@@ -32,7 +32,7 @@ struct BenchResult {
 
 // The standard problem, ready to step: elements in Morton order, bonds made, grips moving, forces
 // evaluated once, dt = 0.5 × critical_timestep. With manybody, the local-strain term is on with Cu's
-// ΔC of THEORY.md §2.3, (17.6, 46.0, 0) GPa (its cost does not depend on the values).
+// ΔC of docs/derivations.md §2.3, (17.6, 46.0, 0) GPa (its cost does not depend on the values).
 struct BenchProblem {
   System system;
   TensileRig rig;
@@ -49,7 +49,7 @@ BenchResult run_bench(const BenchOptions& opts);
 // bytes_per_element, setup_s.
 std::string bench_json(const BenchResult& r);
 
-// Human-readable lines; the last one is `particle_steps_per_s=<value>` (INTERFACE.md).
+// Human-readable lines; the last one is `particle_steps_per_s=<value>`, which scripts read.
 std::string bench_text(const BenchResult& r);
 
 }  // namespace demcp

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Calibration of the anisotropic pair-bond model (MODEL.md §4): the elastic constants of a periodic
-// assembly (THEORY.md §4), real materials' constants (data/cubic_elastic_constants.csv), fitting the
-// direction laws to them, and the map of the reachable (C12/C11, C44/C11) domain (PAPER_NOTES.md §2-3).
-// Library side of `demcp elastic`, `demcp fit` and `demcp map` (INTERFACE.md).
+// Calibration of the anisotropic pair-bond model (docs/model.md §4): the elastic constants of a periodic
+// assembly (docs/derivations.md §4), real materials' constants (data/cubic_elastic_constants.csv), fitting
+// the direction laws to them, and the map of the reachable (C12/C11, C44/C11) domain (docs/model.md §4).
+// Library side of `demcp elastic`, `demcp fit` and `demcp map`.
 #pragma once
 #include <array>
 #include <filesystem>
@@ -85,8 +85,8 @@ bool stable(const ElasticReport& report);
 // extremes and the verdict).
 std::string stiffness_json(const ElasticReport& report);
 
-// Affine stiffness (THEORY.md eq. 1.1) of the system's intact bonds as they are: their own directions,
-// lengths and stored stiffnesses, sample frame. The relaxed C of a random packing lies below it.
+// Affine stiffness (docs/derivations.md eq. 1.1) of the system's intact bonds as they are: their own
+// directions, lengths and stored stiffnesses, sample frame. The relaxed C of a random packing lies below it.
 Mat6 bond_network_affine_stiffness(const System& s);
 
 // ---- Reference materials ----------------------------------------------------------------------
@@ -121,7 +121,7 @@ void require_valid_target(const CubicTarget& target);
 
 // ---- Fitting the pair model -------------------------------------------------------------------
 
-// The parameters the fit varies (MODEL.md §4): the normal and shear direction laws, the bond modulus
+// The parameters the fit varies (docs/model.md §4): the normal and shear direction laws, the bond modulus
 // and the normal/shear stiffness ratio.
 struct PairModel {
   SpheroidDistribution normal;
@@ -130,10 +130,10 @@ struct PairModel {
   double stiffness_ratio;  // bonds.stiffness_ratio, k̄n / k̄s
 };
 
-// The family the fit and the map use: lobe spheroids with the max envelope (PAPER_NOTES.md §2.3), the
+// The family the fit and the map use: lobe spheroids with the max envelope (docs/model.md §4), the
 // normal law on `normal_axes` and the shear law on the other axis set, both with `aspect`. Shear
-// stiffest where the normal stiffness is softest widens the reachable Zener range (PAPER_NOTES.md
-// §2.4: the anisotropy enters through B = K_n0 beta_n - K_s0 beta_s).
+// stiffest where the normal stiffness is softest widens the reachable Zener range (docs/derivations.md
+// §1.5: the anisotropy enters through B = K_n0 beta_n - K_s0 beta_s).
 PairModel pair_family(AxisSet normal_axes, double aspect, double modulus, double stiffness_ratio);
 
 // The configuration keys (anisotropy.*, bonds.modulus, bonds.stiffness_ratio) and their values, as
@@ -196,7 +196,7 @@ Config fit_cell_config(const Config& base);
 // returned with reachable = false and the reason. Deterministic for a given seed.
 FitResult fit_pair_model(const CubicTarget& target, const Config& base, const FitOptions& options = {});
 
-// Fits the local-strain term (THEORY.md §2.3) on top of the base configuration's own pair bonds, on
+// Fits the local-strain term (docs/derivations.md §2.3) on top of the base configuration's own pair bonds, on
 // the same cell as fit_pair_model. The pair part keeps its laws; its modulus is set so that it carries
 // exactly the cubic mode (bulk K, tetragonal C', shear C44) it has least of relative to the target, so
 // the first ΔC = C_target − C_pair is positive semi-definite and cannot destabilise. ΔC is then
@@ -219,7 +219,7 @@ ManyBodyFitCell manybody_fit_cell(const Config& base);
 FitResult fit_manybody_model(const CubicTarget& target, const ManyBodyFitCell& cell,
                              const FitOptions& options = kManyBodyFitOptions);
 
-// fit.json (INTERFACE.md): target, achieved (C11_Pa, C12_Pa, C44_Pa), rel_error, reachable, reason,
+// fit.json: target, achieved (C11_Pa, C12_Pa, C44_Pa), rel_error, reachable, reason,
 // parameters (config keys), model (pair | manybody), iterations, and stability for many-body fits.
 std::string fit_json(const FitResult& result);
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Per-element deformation fields for output (MODEL.md §8): the local cage strain and D²min over each
+// Per-element deformation fields for output (docs/model.md §8): the local cage strain and D²min over each
 // element's cage (its bonded neighbours), from reference positions x_ref to current ones x.
 #pragma once
 #include <vector>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `demcp fields REF.vtu CUR.vtu`: the deformation fields between any two saved frames of a run
-// (MODEL.md §8). Each element's cage is its bonds that are intact in REF; the fields of CUR against
+// (docs/model.md §8). Each element's cage is its bonds that are intact in REF; the fields of CUR against
 // REF are the run's own (compute_cage_fields), so REF = the first frame reproduces the run's frames.
 #pragma once
 #include <cstddef>

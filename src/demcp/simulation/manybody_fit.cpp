@@ -147,7 +147,7 @@ FitResult fit_manybody_model(const CubicTarget& target, const ManyBodyFitCell& c
     result.reason = fmt::format(
         "the fitted crystal is unstable: the mass-weighted Hessian has an eigenvalue {:.3g} 1/s^2 (largest "
         "{:.3g}); ΔC has K {:.1f}, C' {:.1f}, C44 {:.1f} GPa and its negative part is not carried by the pair "
-        "bonds (THEORY.md §2.3 stability rule)",
+        "bonds (docs/derivations.md §2.3 stability rule)",
         result.stability->lambda_min, result.stability->lambda_max, dm[0] * 1e-9, dm[1] * 1e-9, dm[2] * 1e-9);
   }
   return result;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Checks that protect a tensile run's results, made at each record of stress_strain.csv (not every
-// step): the quasi-static ratio (MODEL.md §6), elements leaving the domain, and the intact bond
+// step): the quasi-static ratio (docs/model.md §6), elements leaving the domain, and the intact bond
 // network falling into pieces. Each problem is reported once, as a warning line, and summarised in
 // summary.json; the state travels in the checkpoint so a resumed run reports the same. A run that has
 // blown up (blow_up below) stops with a NumericalError.

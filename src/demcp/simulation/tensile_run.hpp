@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// `demcp run`: the tensile test protocol with its outputs (INTERFACE.md "Files a run writes").
+// `demcp run`: the tensile test protocol with its outputs (docs/outputs.md).
 #pragma once
 #include <cstdint>
 #include <filesystem>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Error types and the exit codes of INTERFACE.md: 1 internal, 2 bad input, 3 numerical failure.
+// Error types and the exit codes of the command line (README): 1 internal, 2 bad input, 3 numerical failure.
 #pragma once
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Curve metrics (MODEL.md §8) on an analytic bilinear tensile curve with a linear drop: every
+// Curve metrics (docs/model.md §8) on an analytic bilinear tensile curve with a linear drop: every
 // metric has a closed form, and linear interpolation is exact on the linear pieces it uses.
 #include <gtest/gtest.h>
 

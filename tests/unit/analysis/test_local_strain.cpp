@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Best-fit local strain and D²min against THEORY.md §8 T12 (FCC 12-neighbour shell, a = 1) and
+// Best-fit local strain and D²min against docs/derivations.md §8 T12 (FCC 12-neighbour shell, a = 1) and
 // the exactness of the least-squares fit under any affine map.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Failure exactly at σ_c and τ_c; reformation below δ_max and permanent failure beyond it (MODEL.md §5);
+// Failure exactly at σ_c and τ_c; reformation below δ_max and permanent failure beyond it (docs/model.md §5);
 // hardening increments of the three schemes.
 #include <gtest/gtest.h>
 
@@ -96,7 +96,7 @@ void fail_in_shear(System& s) {
 }  // namespace
 
 TEST(BondEvents, DeltaMaxIsTestedOnTheNetSlipSoSlipThatReversesMayReform) {
-  // δ_max = 0.2 × 0.5 = 0.1 (MODEL.md §5). Sliding 0.08 out and 0.08 back is a path of 0.16 but no net
+  // δ_max = 0.2 × 0.5 = 0.1 (docs/model.md §5). Sliding 0.08 out and 0.08 back is a path of 0.16 but no net
   // displacement from the bonded geometry: the bond re-forms. Sliding 0.12 one way fails it for good.
   const auto pair = [] {
     System s = fixtures::bonded_pair(0.5);
@@ -125,7 +125,7 @@ TEST(BondEvents, DeltaMaxIsTestedOnTheNetSlipSoSlipThatReversesMayReform) {
 }
 
 TEST(Hardening, ExponentialDecayAndReach) {
-  // h = h0 exp(-α d/d̄): one diameter away with α = 2 gives 0.016 e^-2 (PAPER_NOTES.md §5.2).
+  // h = h0 exp(-α d/d̄): one diameter away with α = 2 gives 0.016 e^-2 (docs/model.md §5).
   EXPECT_NEAR(exponential_hardening(0.016, 2.0, 1.0, 1.0, 1e-5), 0.016 * std::exp(-2.0), 1e-15);
   const double reach = exponential_hardening_reach(0.016, 2.0, 1.0, 1e-5);
   EXPECT_NEAR(exponential_hardening(0.016, 2.0, reach * (1 - 1e-9), 1.0, 1e-5), 1e-5, 1e-12);
@@ -133,7 +133,7 @@ TEST(Hardening, ExponentialDecayAndReach) {
 }
 
 TEST(Hardening, SaturationStrengthBoundsTheStrength) {
-  EXPECT_EQ(hardened_strength(100e6, 0.016, 0.0), 100e6 * 1.016);  // none: MODEL.md §5 as written
+  EXPECT_EQ(hardened_strength(100e6, 0.016, 0.0), 100e6 * 1.016);  // none: docs/model.md §5 as written
   EXPECT_NEAR(hardened_strength(100e6, 0.016, 400e6), 100e6 * (1 + 0.016 * 0.75), 1e-6);
   EXPECT_EQ(hardened_strength(400e6, 0.016, 400e6), 400e6);  // at τ_sat: no increase
   EXPECT_EQ(hardened_strength(500e6, 0.016, 400e6), 500e6);  // above (stronger from the start): none either

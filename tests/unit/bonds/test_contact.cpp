@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Compression-only contact (MODEL.md §3): repulsion k·overlap along the line of centres between
+// Compression-only contact (docs/model.md §3): repulsion k·overlap along the line of centres between
 // unbonded overlapping elements, nothing in tension, nothing while a bond still holds the pair.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The parallel bond alone (MODEL.md §3): each of the four motions gives stiffness × imposed motion;
+// The parallel bond alone (docs/model.md §3): each of the four motions gives stiffness × imposed motion;
 // objectivity under rigid rotation; balance of forces and moments; rim stresses.
 #include <gtest/gtest.h>
 

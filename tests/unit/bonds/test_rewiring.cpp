@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Rewiring (MODEL.md §5): a pair that comes within the bonding gap gets exactly one bond, stress-free,
+// Rewiring (docs/model.md §5): a pair that comes within the bonding gap gets exactly one bond, stress-free,
 // with the stiffness of its direction in the grains' crystal frame; pairs beyond the gap, already
 // bonded, or failed for good get none.
 #include <gtest/gtest.h>

@@ -44,7 +44,7 @@ TEST(ConfigSchema, EveryDefaultPassesItsOwnChecks) {
 }
 
 TEST(ConfigSchema, KeysScriptsRelyOnExist) {
-  // INTERFACE.md names these keys and their choices as a contract.
+  // The documented interface names these keys and their choices as a contract.
   ASSERT_NE(find_param("seed"), nullptr);
   ASSERT_NE(find_param("packing.file"), nullptr);
   const ParamSpec* packing = find_param("packing.type");

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Cubic fit, isotropic projection and polycrystal bounds against THEORY.md §3 / §8 T11.
+// Cubic fit, isotropic projection and polycrystal bounds against docs/derivations.md §3 / §8 T11.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -17,7 +17,7 @@ struct T11Row {
   double C11, C12, C44, K, G_V, G_R, G_H, G_hs_lo, G_hs_hi, G_sc;
 };
 
-// THEORY.md §3 table (GPa), verified there by theory_checks.py.
+// docs/derivations.md §3 table (GPa), computed independently of this code.
 constexpr T11Row kT11[] = {
     {"Cu", 168.4, 121.4, 75.4, 137.07, 54.64, 40.03, 47.34, 45.96, 49.45, 48.17},
     {"Ni", 246.5, 147.3, 124.7, 180.37, 94.66, 77.66, 86.16, 84.95, 88.10, 86.90},
@@ -38,8 +38,8 @@ TEST(CubicBounds, TheoryT11Table) {
   }
 }
 
-// Hashin & Shtrikman (1962) closed form with beta_i = -3(K + 2G_i)/(5G_i(3K + 4G_i)) (THEORY.md §3),
-// for A > 1 (Cu) and A < 1 (Cr, a crystal with C44 < (C11 - C12)/2).
+// Hashin & Shtrikman (1962) closed form with beta_i = -3(K + 2G_i)/(5G_i(3K + 4G_i)) (docs/derivations.md
+// §3), for A > 1 (Cu) and A < 1 (Cr, a crystal with C44 < (C11 - C12)/2).
 TEST(CubicBounds, UnifiedFormulaEqualsHashinShtrikmanClosedForm) {
   for (const auto& c : {std::array<double, 3>{168.4, 121.4, 75.4}, std::array<double, 3>{350.0, 57.8, 101.0}}) {
     const double K = (c[0] + 2 * c[1]) / 3, G1 = (c[0] - c[1]) / 2, G2 = c[2];
@@ -76,7 +76,7 @@ TEST(CubicFit, RecoversCubicConstantsAndZener) {
   EXPECT_DOUBLE_EQ(f.C11, 168.4);
   EXPECT_DOUBLE_EQ(f.C12, 121.4);
   EXPECT_DOUBLE_EQ(f.C44, 75.4);
-  EXPECT_NEAR(f.zener, 3.209, 5e-4);  // THEORY.md §3 table
+  EXPECT_NEAR(f.zener, 3.209, 5e-4);  // docs/derivations.md §3 table
   EXPECT_LT(f.residual, 1e-15);
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Direction-dependent bond stiffness (MODEL.md §4, PAPER_NOTES.md §2.3-2.4) and the affine stiffness
-// of THEORY.md eq. (1.1), checked against THEORY.md §8 T5/T9 and the PAPER_NOTES.md §2.4 table.
+// Direction-dependent bond stiffness (docs/model.md §4) and the affine stiffness
+// of docs/derivations.md eq. (1.1), checked against docs/derivations.md §8 T5/T9 and the docs/model.md §4
+// table.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -113,7 +114,7 @@ TEST(DirectionLaw, RejectsInvalidParameters) {
   EXPECT_THROW(make_spheroid_law({AxisSet::u100, SpheroidProfile::lobe, Combiner::max, 0.0, 1.0}), InputError);
 }
 
-// THEORY.md §8 T5 / §1.5: random isotropic fabric with kn = k0 (1 + beta Q4), ks = 0:
+// docs/derivations.md §8 T5 / §1.5: random isotropic fabric with kn = k0 (1 + beta Q4), ks = 0:
 // C11 = k0/5 + 16 k4/1575, C12 = C44 = k0/15 - 8 k4/1575, A = (105 - 8beta)/(105 + 12beta).
 TEST(AffineStiffness, CubicHarmonicFabricT5) {
   const double k0 = 1.0;
@@ -129,7 +130,7 @@ TEST(AffineStiffness, CubicHarmonicFabricT5) {
   }
 }
 
-// THEORY.md §8 T9: isotropic fabric, c = 1, kn = 1, alpha = ks/kn: E and nu of the affine estimate.
+// docs/derivations.md §8 T9: isotropic fabric, c = 1, kn = 1, alpha = ks/kn: E and nu of the affine estimate.
 TEST(AffineStiffness, IsotropicFabricT9) {
   struct Row {
     double alpha, E, nu;
@@ -143,7 +144,7 @@ TEST(AffineStiffness, IsotropicFabricT9) {
   }
 }
 
-// PAPER_NOTES.md §2.4 table (normal stiffness from the spheroid law with mean 1, shear isotropic with
+// docs/model.md §4 table (normal stiffness from the spheroid law with mean 1, shear isotropic with
 // ks = kappa <kn>), quoted to 3 digits: C12/C11, C44/C11 and Z.
 TEST(AffineStiffness, SpheroidLawsPaperNotesTable) {
   struct Row {
@@ -167,12 +168,12 @@ TEST(AffineStiffness, SpheroidLawsPaperNotesTable) {
     EXPECT_NEAR(f.C12 / f.C11, r.c12_c11, 0.01) << r.eta << " " << r.kappa;
     EXPECT_NEAR(f.C44 / f.C11, r.c44_c11, 0.01) << r.eta << " " << r.kappa;
     EXPECT_NEAR(f.zener, r.zener, 0.01) << r.eta << " " << r.kappa;
-    // THEORY.md §1.4: C12 - C44 = -<ks>/6 for any cubic-symmetric fabric (here c = 1).
+    // docs/derivations.md §1.4: C12 - C44 = -<ks>/6 for any cubic-symmetric fabric (here c = 1).
     EXPECT_NEAR(f.C12 - f.C44, -r.kappa / 6.0, 1e-4);
   }
 }
 
-// THEORY.md §8 T1: a lattice is exact in the affine sum. FCC NN, kn = 1, ks = 0.3, a = 1:
+// docs/derivations.md §8 T1: a lattice is exact in the affine sum. FCC NN, kn = 1, ks = 0.3, a = 1:
 // per-atom volume 1/4, 12 neighbours counted once (6 bonds), l^2 = 1/2: C = (2.6, 0.7, 1.3).
 TEST(AffineStiffness, FccLatticeT1) {
   std::vector<Vec3> n;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Grain seeds, Voronoi / Laguerre assignment against brute force, and the Neper .tess reader on
-// hand-written fixtures (layout of neperfepx/neper doc/fileformat.rst, ECOSYSTEM.md §1.4).
+// hand-written fixtures (layout of neperfepx/neper doc/fileformat.rst).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -156,7 +156,7 @@ TEST(NeperTess, OrientationDescriptors) {
     const Tessellation ta = read_neper_tess(write_file("qa", fixture("  *ori\n   quaternion:active\n" + q)));
     EXPECT_LT((sample_to_crystal(ta.orientations[0]) - g.transpose()).norm(), 1e-14);
   }
-  {  // Bunge angles in degrees; ECOSYSTEM.md §1.3 reference row 0 of g for (10, 20, 30)
+  {  // Bunge angles in degrees; Rowenhorst et al. 2015 reference row 0 of g for (10, 20, 30)
     const std::string e = "   10 20 30\n   0 0 0\n   90 0 0\n";
     const Tessellation t = read_neper_tess(write_file("ep", fixture("  *ori\n   euler-bunge:passive\n" + e)));
     const Mat3 g = sample_to_crystal(t.orientations[0]);

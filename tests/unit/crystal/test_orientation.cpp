@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Orientation conventions (ECOSYSTEM.md §1.3: DAMASK / Rowenhorst et al. 2015, passive, Bunge ZXZ,
+// Orientation conventions (DAMASK / Rowenhorst et al. 2015: passive, Bunge ZXZ,
 // w >= 0, P = -1) and the rotation of Voigt stiffness tensors.
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// DAMASK eu2qu with P = -1, written out from ECOSYSTEM.md §1.3, then the w >= 0 convention.
+// DAMASK eu2qu with P = -1, written out from Rowenhorst et al. 2015, then the w >= 0 convention.
 Quat damask_eu2qu(double phi1, double Phi, double phi2) {
   const double c = std::cos(0.5 * Phi), s = std::sin(0.5 * Phi);
   const double sigma = 0.5 * (phi1 + phi2), delta = 0.5 * (phi1 - phi2);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Velocity Verlet, local damping and the time-step estimate against THEORY.md §8 T7, T8, T14.
+// Velocity Verlet, local damping and the time-step estimate against docs/derivations.md §8 T7, T8, T14.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -62,7 +62,7 @@ double oscillator_energy(const System& s) { return cpu::kinetic_energy(s) - 0.5 
 }  // namespace
 
 TEST(Integrator, T14_LocalDampingEnergyLossPerPeriod) {
-  // theory_checks.py's leapfrog oscillator (m = k = 1, x0 = 1, dt = 1e-4) loses these fractions in one
+  // A leapfrog oscillator (m = k = 1, x0 = 1, dt = 1e-4) loses these fractions in one
   // natural period; our velocity Verlet with the damped force is the same scheme, so they agree to O(dt).
   const std::pair<double, double> cases[] = {{0.01, 0.039212}, {0.05, 0.181404}, {0.7, 0.931746}};
   for (const auto& [alpha, loss] : cases) {
@@ -98,7 +98,7 @@ TEST(Integrator, T7_ChainStableAtCriticalStepUnstableJustAbove) {
 
 TEST(Integrator, T8_CriticalStepEstimateOfBondedFcc) {
   // Touching unit-mass spheres, NN bonds only: Δt_c = 0.70711 √(m/k_n) for k_s = 0 and 0.31623 for
-  // k_s = k_n (exact 2/ω_max; the per-element estimate times √2 reproduces it, THEORY.md §6).
+  // k_s = k_n (exact 2/ω_max; the per-element estimate times √2 reproduces it, docs/derivations.md §6).
   System s = fixtures::periodic_lattice(LatticeType::fcc, 3);
   s.model.bond.moment_factor = 0;
   fixtures::set_force_stiffness(s, 1.0, 0.0);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Many-body local-strain correction (THEORY.md §2.3 eq. 2.3) against §8 T10: forces are the exact
+// Many-body local-strain correction (docs/derivations.md §2.3 eq. 2.3) against §8 T10: forces are the exact
 // negative gradient of the energy, momentum and angular momentum are conserved, the energy is
 // objective, and under affine strain it is the continuum ½Ω E:ΔC:E.
 #include <gtest/gtest.h>
@@ -246,7 +246,7 @@ void expect_inert(const std::vector<Vec3>& X, const std::vector<Vec3>& x) {
   for (const Vec3& fj : f) EXPECT_EQ(fj, Vec3::Zero());
 }
 
-// Fewer than 3 neighbours, or coplanar ones, switch the correction off (THEORY.md §2.3).
+// Fewer than 3 neighbours, or coplanar ones, switch the correction off (docs/derivations.md §2.3).
 TEST(ManyBodyLocalStrain, DegenerateNeighbourhoodContributesNothing) {
   const Neighbourhood nb = random_neighbourhood(70, 0.01);
   expect_inert({nb.X[0], nb.X[1]}, {nb.x[0], nb.x[1]});
@@ -258,7 +258,8 @@ TEST(ManyBodyLocalStrain, DegenerateNeighbourhoodContributesNothing) {
 }
 
 TEST(ManyBodyLocalStrain, StrainEigenvalueBoundOfCubicDeltaC) {
-  // THEORY.md §2.3: Cu's ΔC = (17.6, 46.0, 0) has eigenvalues 109.6 (volumetric) and −28.4 (tetragonal).
+  // docs/derivations.md §2.3: Cu's ΔC = (17.6, 46.0, 0) has eigenvalues 109.6 (volumetric) and −28.4
+  // (tetragonal).
   EXPECT_NEAR(strain_eigenvalue_bound(cubic(17.6, 46.0, 0.0)), 109.6, 1e-12);
   EXPECT_NEAR(strain_eigenvalue_bound(cubic(1.0, 0.2, 3.0)), 6.0, 1e-12);  // shear: 2·C44
   EXPECT_NEAR(strain_eigenvalue_bound(cubic(1.0, 3.0, 0.1)), 7.0, 1e-12);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The many-body term follows re-formed and rewired bonds (MODEL.md §4): a bond (re)formed or created
+// The many-body term follows re-formed and rewired bonds (docs/model.md §4): a bond (re)formed or created
 // takes its current branch, with the neighbourhood's rotation taken out, as the term's reference. So
 // under any homogeneous deformation F = R U an assembly whose bonds all re-formed is strain-free for the
 // term (E_i = ½(RᵀR − I) = 0), a bond rewired then adds no strain, and re-forming one bond of a rigidly

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Packings: files from other codes (Yade SpherePack text, CSV), lattices, the random packing's density,
-// and the dog-bone outline (MODEL.md §2).
+// and the dog-bone outline (docs/model.md §2).
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Grains as the configuration gives them (MODEL.md §2.3): a count or a mean size, orientations random,
+// Grains as the configuration gives them (docs/model.md §2.3): a count or a mean size, orientations random,
 // fixed, or one per grain from a file; conflicting or mismatched input is an InputError naming the key.
 #include <gtest/gtest.h>
 
