@@ -204,8 +204,8 @@ TEST(Anisotropy, PolycrystalInsideHashinShtrikmanBounds) {
 
 TEST(Anisotropy, MaterialTable) {
   point_at_source_data();
-  // Values of data/cubic_elastic_constants.csv (docs/derivations.md §1.7: Cu, Simmons & Wang / Hirth &
-  // Lothe).
+  // Values of data/cubic_elastic_constants.csv (docs/derivations.md §1.7: Cu,
+  // Simmons & Wang / Hirth & Lothe).
   const CubicTarget cu = material_constants("cu");
   EXPECT_DOUBLE_EQ(cu.C11, 168.4e9);
   EXPECT_DOUBLE_EQ(cu.C12, 121.4e9);
@@ -247,9 +247,8 @@ TEST(Anisotropy, FitReachesMaterialsInsideTheDomain) {
 }
 
 // Out of reach: Au has C12/C44 = 3.7 (positive Cauchy pressure far beyond what relaxation gives,
-// docs/derivations.md
-// §1.4, §1.7); Na has C12 < C44 but Z = 8.1. Both are reported unreachable, with the nearest point and
-// the reason.
+// docs/derivations.md §1.4, §1.7); Na has C12 < C44 but Z = 8.1. Both are reported unreachable, with the
+// nearest point and the reason.
 TEST(Anisotropy, FitMarksMaterialsOutsideTheDomain) {
   point_at_source_data();
   const Config base = periodic_config(kSmallCell, {});

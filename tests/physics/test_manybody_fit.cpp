@@ -2,8 +2,8 @@
 // `demcp fit --model manybody` (docs/derivations.md §2.3) on the default random packing: every metal of the
 // reference table within 2 % on C11, C12 and C44 and stable; a random Cu polycrystal of 100 grains
 // with the parameters the fit found for Cu (examples/copper/cu_polycrystal.yaml) inside the
-// Hashin–Shtrikman bounds (docs/derivations.md §3, §8 T11); an undamped run of the fitted crystal conserving
-// energy.
+// Hashin–Shtrikman bounds (docs/derivations.md §3, §8 T11); an undamped run of the
+// fitted crystal conserving energy.
 #include <gtest/gtest.h>
 
 #include <algorithm>

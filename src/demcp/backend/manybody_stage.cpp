@@ -111,8 +111,8 @@ void refresh_manybody(System& s) {
   ManyBodyData& M = s.manybody;
   const BondAdjacency& adj = s.adjacency;
   for (std::uint32_t k = 0; k < adj.entries.size(); ++k) set_reference(M, s.bonds, adj.entries[k], k);
-  // V_i over the intact bonds; < 3 non-coplanar ones switch the element's term off (docs/derivations.md
-  // §2.3).
+  // V_i over the intact bonds; < 3 non-coplanar ones switch the element's term
+  // off (docs/derivations.md §2.3).
   for (std::size_t el = 0; el < s.elements.size(); ++el) precompute(s, el);
   M.changed.clear();
   M.stale = false;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Reading a measured 6x6 stiffness (Voigt, engineering shear) as a cubic crystal or an isotropic
-// polycrystal, and the homogenization bounds a random cubic polycrystal must fall in (docs/derivations.md §3,
-// §4).
+// polycrystal, and the homogenization bounds a random cubic polycrystal must fall
+// in (docs/derivations.md §3, §4).
 #pragma once
 #include "demcp/core/math.hpp"
 
@@ -15,8 +15,8 @@ struct CubicFit {
 };
 CubicFit fit_cubic(const Mat6& C);
 
-// Isotropic projection (docs/derivations.md §4 step 7): bulk K, shear G, and E = 9KG/(3K+G), nu =
-// (3K-2G)/(2(3K+G)).
+// Isotropic projection (docs/derivations.md §4 step 7): bulk K, shear G, and E =
+// 9KG/(3K+G), nu = (3K-2G)/(2(3K+G)).
 struct Isotropic {
   double K, G, E, nu;
 };

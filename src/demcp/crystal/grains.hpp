@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Grains (docs/model.md §2.3): random seeds, nearest-seed (Voronoi) or power-distance (Laguerre) assignment
-// of particles to grains, and seeds + orientations read from a Neper .tess file (Neper's file-format
-// documentation).
+// of particles to grains, and seeds + orientations read from a Neper .tess file
+// (Neper's file-format documentation).
 #pragma once
 #include <cstdint>
 #include <string>

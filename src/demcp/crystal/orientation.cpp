@@ -30,8 +30,8 @@ double wrap_two_pi(double a) {
 }  // namespace
 
 // Passive Bunge rotation g = Rz(phi2)^T Rx(Phi)^T Rz(phi1)^T is the transpose of the active product
-// Rz(phi1) Rx(Phi) Rz(phi2), whose Eigen quaternion equals DAMASK's eu2qu with P = -1 (Rowenhorst et al.
-// 2015).
+// Rz(phi1) Rx(Phi) Rz(phi2), whose Eigen quaternion equals DAMASK's eu2qu with P
+// = -1 (Rowenhorst et al. 2015).
 Quat quat_from_bunge(double phi1, double Phi, double phi2) {
   const Quat q(Eigen::AngleAxisd(phi1, Vec3::UnitZ()) * Eigen::AngleAxisd(Phi, Vec3::UnitX()) *
                Eigen::AngleAxisd(phi2, Vec3::UnitZ()));

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Velocity Verlet with PFC local damping (docs/model.md §6, docs/derivations.md §6), one degree of freedom at
-// a time.
+// Velocity Verlet with PFC local damping (docs/model.md §6, docs/derivations.md §6),
+// one degree of freedom at a time.
 #pragma once
 #include <cmath>
 

@@ -341,8 +341,8 @@ Assembly build_assembly(const Config& c) {
   if (c.get_bool("dynamics.density_scaling")) {
     const double target = c.get_real("dynamics.target_timestep");
     c.require(target > 0, "dynamics.target_timestep", "must be > 0 when dynamics.density_scaling is on");
-    // Heavier elements where needed so each one's own critical step is target/safety (docs/derivations.md
-    // §6).
+    // Heavier elements where needed so each one's own critical step is
+    // target/safety (docs/derivations.md §6).
     scale_inertia_to_timestep(s, target, safety);
     a.critical_dt = critical_timestep(s);
     s.dt = initial_timestep(c, a.critical_dt);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Direction-dependent bond stiffness (docs/model.md §4) and the affine stiffness
-// of docs/derivations.md eq. (1.1), checked against docs/derivations.md §8 T5/T9 and the docs/model.md §4
-// table.
+// of docs/derivations.md eq. (1.1), checked against docs/derivations.md §8 T5/T9
+// and the docs/model.md §4 table.
 #include <gtest/gtest.h>
 
 #include <array>

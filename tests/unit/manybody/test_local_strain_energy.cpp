@@ -258,8 +258,8 @@ TEST(ManyBodyLocalStrain, DegenerateNeighbourhoodContributesNothing) {
 }
 
 TEST(ManyBodyLocalStrain, StrainEigenvalueBoundOfCubicDeltaC) {
-  // docs/derivations.md §2.3: Cu's ΔC = (17.6, 46.0, 0) has eigenvalues 109.6 (volumetric) and −28.4
-  // (tetragonal).
+  // docs/derivations.md §2.3: Cu's ΔC = (17.6, 46.0, 0) has eigenvalues 109.6
+  // (volumetric) and −28.4 (tetragonal).
   EXPECT_NEAR(strain_eigenvalue_bound(cubic(17.6, 46.0, 0.0)), 109.6, 1e-12);
   EXPECT_NEAR(strain_eigenvalue_bound(cubic(1.0, 0.2, 3.0)), 6.0, 1e-12);  // shear: 2·C44
   EXPECT_NEAR(strain_eigenvalue_bound(cubic(1.0, 3.0, 0.1)), 7.0, 1e-12);
