@@ -8,3 +8,5 @@ demcp_add_test(test_localisation SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test
   LIBS demcp_analysis)
 demcp_add_test(test_curve_metrics_run SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_curve_metrics_run.cpp
   LIBS demcp_simulation)
+demcp_add_test(test_unloading_modulus SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_unloading_modulus.cpp
+  LIBS demcp_analysis)

@@ -1,2 +1,2 @@
 demcp_add_component(analysis SOURCES local_strain.cpp curve_metrics.cpp integrity.cpp disjoint_sets.cpp
-  localisation.cpp)
+  localisation.cpp unloading_modulus.cpp)
