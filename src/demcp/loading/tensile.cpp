@@ -14,6 +14,17 @@ double mean_z(const System& s, const std::vector<std::uint32_t>& ids) {
   for (std::uint32_t e : ids) z += s.elements.x[e].z();
   return ids.empty() ? 0.0 : z / static_cast<double>(ids.size());
 }
+
+// The mean (x, y) of the elements `ids` at positions x (z = 0).
+Vec3 centre_xy(const std::vector<Vec3>& x, const std::vector<std::uint32_t>& ids) {
+  double cx = 0, cy = 0;
+  for (std::uint32_t e : ids) {
+    cx += x[e].x();
+    cy += x[e].y();
+  }
+  const double n = ids.empty() ? 1.0 : static_cast<double>(ids.size());
+  return {cx / n, cy / n, 0.0};
+}
 }  // namespace
 
 TensileRig setup_tensile(System& s, const SpecimenGeometry& g, double velocity, double grip_hold, double ramp_time) {
@@ -56,9 +67,17 @@ TensileRig setup_tensile(System& s, const SpecimenGeometry& g, double velocity, 
   return rig;
 }
 
+double grip_direction(const TensileRig& rig, double t) {
+  const GripTurn& g = rig.turn;
+  if (g.from == g.to || t >= g.since + rig.ramp_time) return g.to;
+  const double phase = std::max(0.0, t - g.since) / rig.ramp_time;
+  return g.to + (g.from - g.to) * 0.5 * (1.0 + std::cos(M_PI * phase));
+}
+
 double grip_speed(const TensileRig& rig, double t) {
-  if (t >= rig.ramp_time) return rig.velocity;
-  return rig.velocity * 0.5 * (1.0 - std::cos(M_PI * t / rig.ramp_time));
+  const double direction = grip_direction(rig, t);
+  if (t >= rig.ramp_time) return rig.velocity * direction;
+  return rig.velocity * 0.5 * (1.0 - std::cos(M_PI * t / rig.ramp_time)) * direction;
 }
 
 void drive_grips(System& s, const TensileRig& rig) {
@@ -77,6 +96,56 @@ TensileReading static_tensile_reading(const System& reference, const TensileRig&
   for (Vec3& x : s.elements.x) x.z() = middle + (x.z() - middle) * (1.0 + grip_strain);
   solve_static(s, settings);
   return read_tensile(s, rig);
+}
+
+LateralGauge lateral_gauge(const System& s, const TensileRig& rig, bool round) {
+  const std::vector<Vec3>& x0 = s.elements.x_ref;
+  double z_lo = 0, z_hi = 0;
+  for (std::uint32_t e : rig.marker_low) z_lo += x0[e].z();
+  for (std::uint32_t e : rig.marker_high) z_hi += x0[e].z();
+  z_lo /= static_cast<double>(rig.marker_low.size());
+  z_hi /= static_cast<double>(rig.marker_high.size());
+  std::vector<std::uint32_t> gauge;
+  double radius_sum = 0;
+  for (std::uint32_t k = 0; k < s.elements.size(); ++k) {
+    if (x0[k].z() < z_lo || x0[k].z() > z_hi) continue;
+    gauge.push_back(k);
+    radius_sum += s.elements.radius[k];
+  }
+  if (gauge.empty()) throw InputError("key 'specimen.gauge_length': no element lies between the extensometer's markers");
+  const double diameter = 2.0 * radius_sum / static_cast<double>(gauge.size());
+  const Vec3 axis = centre_xy(x0, gauge);
+  const double cx = axis.x(), cy = axis.y();
+  // The outer extent of the section: its largest radial distance, or for a box its half widths.
+  double r_out = 0, hx = 0, hy = 0;
+  for (std::uint32_t k : gauge) {
+    const double dx = x0[k].x() - cx, dy = x0[k].y() - cy;
+    r_out = std::max(r_out, std::hypot(dx, dy));
+    hx = std::max(hx, std::abs(dx));
+    hy = std::max(hy, std::abs(dy));
+  }
+  LateralGauge g;
+  for (std::uint32_t k : gauge) {
+    const double dx = x0[k].x() - cx, dy = x0[k].y() - cy;
+    const bool outer = round ? std::hypot(dx, dy) >= r_out - diameter
+                             : std::max(std::abs(dx) - hx, std::abs(dy) - hy) >= -diameter;
+    if (outer && std::hypot(dx, dy) > 0) g.ids.push_back(k);  // an element on the axis has no radial strain
+  }
+  // Offsets from the surface elements' own centre, as lateral_strain measures them.
+  const Vec3 c0 = centre_xy(x0, g.ids);
+  for (std::uint32_t k : g.ids) g.rho0.push_back(std::hypot(x0[k].x() - c0.x(), x0[k].y() - c0.y()));
+  return g;
+}
+
+double lateral_strain(const System& s, const LateralGauge& g) {
+  if (g.ids.empty()) return 0;
+  const Vec3 c = centre_xy(s.elements.x, g.ids);
+  double sum = 0;
+  for (std::size_t k = 0; k < g.ids.size(); ++k) {
+    const Vec3& x = s.elements.x[g.ids[k]];
+    sum += std::hypot(x.x() - c.x(), x.y() - c.y()) / g.rho0[k] - 1.0;
+  }
+  return sum / static_cast<double>(g.ids.size());
 }
 
 TensileReading read_tensile(const System& s, const TensileRig& rig) {

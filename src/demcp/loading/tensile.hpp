@@ -11,6 +11,15 @@
 
 namespace demcp {
 
+// A reversal of the grips' direction (+1 pulling, -1 pushing back): from `from` to `to`, blended by a
+// half cosine over the rig's ramp_time from time `since`, so that a turn starts no stress wave, as the
+// start-up ramp does not. Pulling from the start by default.
+struct GripTurn {
+  double since = 0;  // s
+  double from = 1;
+  double to = 1;
+};
+
 struct TensileRig {
   double velocity = 0;        // full axial speed of each grip (m/s)
   double ramp_time = 0;       // time to reach full speed (s)
@@ -19,6 +28,15 @@ struct TensileRig {
   double gauge0 = 0;          // initial extensometer length (m)
   std::vector<std::uint32_t> grip_bottom, grip_top;
   std::vector<std::uint32_t> marker_low, marker_high;  // the extensometer's two marker slices
+  GripTurn turn;              // the grips' direction (unload-reload)
+};
+
+// The surface of the gauge section, for the lateral strain: the elements whose initial centres lie
+// between the extensometer's markers and within one mean element diameter of the section's outer
+// surface, with their initial offsets from the specimen's axis.
+struct LateralGauge {
+  std::vector<std::uint32_t> ids;
+  std::vector<double> rho0;  // initial radial distance from the axis (m), per id
 };
 
 struct TensileReading {
@@ -32,7 +50,19 @@ TensileRig setup_tensile(System& s, const SpecimenGeometry& g, double velocity, 
                          double ramp_time = 0);
 TensileReading read_tensile(const System& s, const TensileRig& rig);
 
-// Grip speed at time t: a half-cosine ramp from 0 to the full speed over ramp_time, then constant.
+// The gauge's surface elements from the positions at the start of loading (x_ref). `round`: a
+// cylinder or dog-bone, whose surface is at the largest radial distance; otherwise a box, whose
+// surface is its four side faces. Throws InputError if the gauge section holds no element.
+LateralGauge lateral_gauge(const System& s, const TensileRig& rig, bool round);
+// Mean over the gauge's surface elements of their radial strain |rho| / |rho0| - 1, with rho the
+// offset (x, y) from the axis now: the mean (x, y) of those elements, so a rigid translation or a
+// rotation about the axis reads zero.
+double lateral_strain(const System& s, const LateralGauge& g);
+
+// The grips' direction at time t, in [-1, 1] (GripTurn).
+double grip_direction(const TensileRig& rig, double t);
+// Grip speed at time t: a half-cosine ramp from 0 to the full speed over ramp_time, then constant,
+// times the grips' direction.
 double grip_speed(const TensileRig& rig, double t);
 // Sets the grip elements' velocities for the coming step (the loading stage of the run loop).
 void drive_grips(System& s, const TensileRig& rig);
