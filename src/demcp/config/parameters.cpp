@@ -272,6 +272,15 @@ const std::vector<ParamSpec>& parameter_table() {
               "the grip length for a dog-bone and 2.5 maximum radii otherwise."},
       {.key = "loading.max_steps", .type = integer, .default_value = "0", .min = 0,
        .doc = "The run stops after this many time steps (like --max-steps); 0 means no limit."},
+      {.key = "loading.unload_at", .type = real_list, .default_value = "[]", .min = 0, .min_exclusive = true,
+       .doc = "Extensometer strains at which the grips turn back until the stress has fallen to "
+              "loading.unload_to of its value there, then pull on at loading.velocity (unload-reload; "
+              "summary.json unloading_moduli_Pa). Increasing, each below loading.max_strain; each turn "
+              "is a half-cosine over loading.ramp_time's ramp. Empty: none."},
+      {.key = "loading.unload_to", .type = real, .default_value = "0.1", .min = 0, .max = 1,
+       .min_exclusive = true, .max_exclusive = true,
+       .doc = "Fraction of the stress at an unloading strain (loading.unload_at) at which the grips "
+              "turn forward again."},
 
       {.key = "output.record_every", .type = integer, .default_value = "100", .min = 1,
        .doc = "Time steps between rows of stress_strain.csv."},

@@ -43,7 +43,8 @@ void remove_frames_after(const std::filesystem::path& frames_dir, std::uint64_t 
   for (const auto& p : doomed) std::filesystem::remove(p);
 }
 
-CurveSoFar read_curve_so_far(const std::filesystem::path& csv, std::size_t columns, std::uint64_t keep_up_to_step) {
+CurveSoFar read_curve_so_far(const std::filesystem::path& csv, std::uint64_t keep_up_to_step) {
+  const std::size_t columns = stress_strain_columns.size();
   std::ifstream in(csv, std::ios::binary);
   if (!in) throw InputError("'" + csv.string() + "': cannot be read; the run folder has no stress_strain.csv");
   std::ostringstream buffer;
@@ -72,12 +73,10 @@ CurveSoFar read_curve_so_far(const std::filesystem::path& csv, std::size_t colum
     if (row.size() != columns)
       throw InputError("'" + csv.string() + "', line " + std::to_string(line_no) + ": " + std::to_string(row.size()) +
                        " values, not " + std::to_string(columns));
-    if (!(row[0] <= static_cast<double>(keep_up_to_step))) continue;
+    const StressStrainRow r = row_of(row);
+    if (!(r.step <= static_cast<double>(keep_up_to_step))) continue;
     c.digest.add(row);
-    c.time.push_back(row[1]);
-    c.strain.push_back(row[2]);
-    c.stress.push_back(row[4]);
-    ++c.rows;
+    c.rows.push_back(r);
   }
   return c;
 }

@@ -8,6 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "demcp/simulation/stress_strain_record.hpp"
+
 namespace demcp {
 
 // The last step whose output a resume keeps, of outputs written every `every` steps (0: only at step 0):
@@ -32,14 +34,13 @@ class RowDigest {
 void remove_frames_after(const std::filesystem::path& frames_dir, std::uint64_t step);
 
 struct CurveSoFar {
-  std::vector<double> time, strain, stress;  // the rows' time_s, strain and stress_Pa columns
-  RowDigest digest;                    // over the rows kept
-  std::size_t rows = 0;
+  std::vector<StressStrainRow> rows;  // the rows kept, in file order
+  RowDigest digest;                   // over the rows kept
 };
 
 // Reads the rows of stress_strain.csv whose step is <= keep_up_to_step (a torn last line, without its
 // newline, is dropped as truncate_csv_after_step does). Throws InputError naming the file if it cannot
-// be read or a row does not have `columns` numbers.
-CurveSoFar read_curve_so_far(const std::filesystem::path& csv, std::size_t columns, std::uint64_t keep_up_to_step);
+// be read or a row does not have one number per column of stress_strain_columns.
+CurveSoFar read_curve_so_far(const std::filesystem::path& csv, std::uint64_t keep_up_to_step);
 
 }  // namespace demcp

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
+#include <fmt/format.h>
 
 #include "demcp/simulation/run_checks.hpp"
 #include "demcp/simulation/run_limits.hpp"
@@ -133,20 +134,40 @@ TEST(CurveSoFar, ReadsTheRowsUpToTheStepAsTheRunWroteThem) {
   const fs::path dir = fs::temp_directory_path() / ("demcp_curve_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path csv = dir / "c.csv";
-  std::ofstream(csv) << "step,t,strain,g,stress\n0,0,0,0,0\n20,1e-7,1e-4,2e-4,5e6\n40,2e-7,0.00020000000000000001,4e-4,9e6\n60,3e";
-  const CurveSoFar c = read_curve_so_far(csv, 5, 40);
-  EXPECT_EQ(c.rows, 3u);
-  EXPECT_EQ(c.stress, (std::vector<double>{0, 5e6, 9e6}));
+  // Rows of the record's columns, written as %.17g does; value k of row r is r + k / 100 but for the
+  // named columns, so that a column read from the wrong position shows.
+  auto row = [](double step, double t, double strain, double stress) {
+    std::vector<double> v;
+    for (std::size_t k = 0; k < stress_strain_columns.size(); ++k) v.push_back(step + static_cast<double>(k) / 100);
+    v[0] = step;
+    v[1] = t;
+    v[2] = strain;
+    v[4] = stress;
+    return v;
+  };
+  const std::vector<std::vector<double>> rows = {row(0, 0, 0, 0), row(20, 1e-7, 1e-4, 5e6), row(40, 2e-7, 2e-4, 9e6)};
+  auto line = [](const std::vector<double>& v) {
+    std::string text;
+    for (double x : v) text += fmt::format("{}{:.17g}", text.empty() ? "" : ",", x);
+    return text + "\n";
+  };
+  std::string header;
+  for (const std::string& name : stress_strain_header()) header += fmt::format("{}{}", header.empty() ? "" : ",", name);
+  std::ofstream(csv) << header << "\n" << line(rows[0]) << line(rows[1]) << line(rows[2]) << "60,3e";
+  const CurveSoFar c = read_curve_so_far(csv, 40);
+  ASSERT_EQ(c.rows.size(), 3u);
+  EXPECT_EQ(c.rows[2].stress_Pa, 9e6);
+  EXPECT_EQ(c.rows[1].strain, 1e-4);
+  EXPECT_EQ(c.rows[1].time_s, 1e-7);
+  EXPECT_EQ(c.rows[2].lateral_strain, 40.15);
   RowDigest expected;
-  for (const auto& row : {std::vector<double>{0, 0, 0, 0, 0}, std::vector<double>{20, 1e-7, 1e-4, 2e-4, 5e6},
-                          std::vector<double>{40, 2e-7, 2e-4, 4e-4, 9e6}})
-    expected.add(row);
+  for (const auto& r : rows) expected.add(r);
   EXPECT_EQ(c.digest.value(), expected.value());
-  EXPECT_EQ(read_curve_so_far(csv, 5, 20).rows, 2u);
-  std::ofstream(csv) << "step,t,strain,g,stress\n0,0,0,x,0\n";
-  EXPECT_THROW(read_curve_so_far(csv, 5, 40), InputError);
-  std::ofstream(csv) << "step,t,strain,g,stress\n0,0,0,0\n";
-  EXPECT_THROW(read_curve_so_far(csv, 5, 40), InputError);
+  EXPECT_EQ(read_curve_so_far(csv, 20).rows.size(), 2u);
+  std::ofstream(csv) << header << "\n0,0,0,x,0\n";
+  EXPECT_THROW(read_curve_so_far(csv, 40), InputError);
+  std::ofstream(csv) << header << "\n0,0,0,0\n";
+  EXPECT_THROW(read_curve_so_far(csv, 40), InputError);
   fs::remove_all(dir);
 }
 
