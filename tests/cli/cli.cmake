@@ -18,3 +18,6 @@ add_dependencies(test_input_faults demcp)
 # Idle threads sleep: the CPU time of `demcp bench` on 2 threads against 1 (a few seconds).
 demcp_add_test(test_threads_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_threads_cli.cpp LABEL cli)
 add_dependencies(test_threads_cli demcp)
+# Unload-reload: refusals of bad lists and fractions, and a resume mid-unload to the same bits.
+demcp_add_test(test_unload_reload_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_unload_reload.cpp LABEL cli)
+add_dependencies(test_unload_reload_cli demcp)
