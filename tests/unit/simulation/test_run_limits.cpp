@@ -3,7 +3,9 @@
 // bounds, which outputs a resume keeps, and the digest that ties a CSV to its checkpoint.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -128,6 +130,25 @@ TEST(RowDigest, DependsOnEveryValueAndTheOrderAndCountsEveryNanAlike) {
   n1.add(std::vector<double>{std::nan("1")});
   n2.add(std::vector<double>{-std::nan("2")});
   EXPECT_EQ(n1.value(), n2.value());
+}
+
+TEST(StressStrainRecord, EachColumnIsItsOwnMemberAndOldColumnsKeepTheirPlaces) {
+  // The columns files written before lateral_strain have, in their order: scripts read them by name,
+  // but a reader by position must still find them where they were.
+  const std::vector<std::string> before = {
+      "step", "time_s", "strain", "grip_strain", "stress_Pa", "bonds_intact", "bonds_broken_total",
+      "bonds_reformed_total", "kinetic_energy_J", "unbalanced_force_ratio", "bonds_broken_tension",
+      "bonds_broken_shear", "bonds_failed_permanently", "bonds_created", "kinetic_energy_free_J"};
+  const std::vector<std::string> header = stress_strain_header();
+  ASSERT_EQ(header.size(), before.size() + 1);
+  EXPECT_TRUE(std::equal(before.begin(), before.end(), header.begin()));
+  EXPECT_EQ(header.back(), "lateral_strain");
+  // Distinct values survive the trip through the table: no two columns share a member.
+  std::vector<double> values;
+  for (std::size_t k = 0; k < header.size(); ++k) values.push_back(static_cast<double>(k) + 0.5);
+  const StressStrainValues back = values_of(row_of(values));
+  EXPECT_TRUE(std::equal(values.begin(), values.end(), back.begin()));
+  EXPECT_THROW(row_of(std::vector<double>(3, 0.0)), std::invalid_argument);
 }
 
 TEST(CurveSoFar, ReadsTheRowsUpToTheStepAsTheRunWroteThem) {
