@@ -17,7 +17,7 @@
 #include "demcp/simulation/run_limits.hpp"
 #include "demcp/simulation/run_resume.hpp"
 #include "demcp/simulation/run_state.hpp"
-#include "demcp/simulation/tensile_driver.hpp"
+#include "demcp/simulation/tensile_simulation.hpp"
 #include "demcp/util/error.hpp"
 #include "demcp/util/output_files.hpp"
 
@@ -44,11 +44,9 @@ RunChecks make_checks(const Config& c, const System& s, const RunState& st) {
                        .energy_floor = 0.5 * c.get_real("bonds.modulus") * 1e-12 * volume});
 }
 
-RunOutcome run_to_end(const Config& config, const RunOptions& opt, System& s, RunState& st, RunChecks& checks,
-                      const CurveSoFar* resumed) {
-  TensileDriver run(config, opt, s, st, checks, resumed);
-  run.step(std::numeric_limits<std::uint64_t>::max());
-  return run.finish();
+RunOutcome run_to_end(TensileSimulation& sim) {
+  sim.driver().step(std::numeric_limits<std::uint64_t>::max());
+  return sim.driver().finish();
 }
 
 }  // namespace
@@ -66,19 +64,31 @@ CheckpointData checkpoint_of(const System& s) {
 }
 
 RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
+  return run_to_end(*TensileSimulation::start(config, opt));
+}
+
+RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
+  const auto sim = TensileSimulation::resume(dir, opt);
+  if (sim->at_step_limit()) return {sim->system().step, 0.0, false, stop_reason_name(StopReason::step_limit)};
+  return run_to_end(*sim);
+}
+
+std::unique_ptr<TensileSimulation> TensileSimulation::start(const Config& config, const RunOptions& opt) {
   threads::configure_threads(opt.threads);
   // Before the assembly: a periodic cell is never a tensile specimen, whatever its size.
   config.require(config.get_string("specimen.shape") != "periodic", "specimen.shape",
                  "a tensile run needs an open specimen (dogbone, cylinder or box); periodic cells are for `demcp elastic`");
   UnloadSchedule unloading = unload_schedule(config);  // refused before the assembly's work
   Assembly a = build_assembly(config);
-  System& s = a.system;
+  std::unique_ptr<TensileSimulation> sim(new TensileSimulation(config));
+  sim->s_ = std::move(a.system);
+  System& s = sim->s_;
   threads::configure_threads(opt.threads, s.elements.size());
   double r_max = 0;
   for (double r : s.elements.radius) r_max = std::max(r_max, r);
   double ramp = config.get_real("loading.ramp_time");
   if (ramp <= 0) ramp = 3.0 * a.geometry.total_length() / std::sqrt(s.model.bond.modulus / s.model.density);
-  RunState st;
+  RunState& st = sim->st_;
   st.unloading = std::move(unloading);
   st.rig = setup_tensile(s, a.geometry, config.get_real("loading.velocity"),
                          grip_hold_length(config, a.geometry, r_max), ramp);
@@ -115,15 +125,17 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
   if (a.timestep_above_critical)
     std::cerr << "demcp: warning: dynamics.timestep " << s.dt << " s is above the critical time step "
               << st.critical_dt << " s (allowed by dynamics.allow_unstable_timestep); expect a blow-up\n";
-  RunChecks checks = make_checks(config, s, st);
-  return run_to_end(config, o, s, st, checks, nullptr);
+  sim->checks_.emplace(make_checks(config, s, st));
+  sim->driver_.emplace(sim->config_, o, s, st, *sim->checks_, nullptr);
+  return sim;
 }
 
-RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
+std::unique_ptr<TensileSimulation> TensileSimulation::resume(const fs::path& dir, const RunOptions& opt) {
   const fs::path config_path = dir / "config.yaml";
   if (!fs::exists(config_path)) throw InputError("--resume " + dir.string() + ": no config.yaml there; is it a demcp run folder?");
   remove_stale_temp_files(dir, true);  // left by a killed run
-  const Config config = load_config(config_path.string(), {});
+  std::unique_ptr<TensileSimulation> sim(new TensileSimulation(load_config(config_path.string(), {})));
+  const Config& config = sim->config_;
   const int keep = static_cast<int>(config.get_int("checkpoint.keep"));
   CheckpointRotation rotation(dir / "checkpoint", static_cast<std::size_t>(keep));
   const auto latest = rotation.latest();
@@ -138,7 +150,7 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
     throw InputError("--resume " + dir.string() + ": the run is complete (" + marks.finished + " at step " +
                      std::to_string(d.step) + "); there is nothing to continue. Start a new run to test further (e.g. "
                      "with a larger loading.max_strain or a lower loading.fracture_drop)");
-  System s;
+  System& s = sim->s_;
   s.model = model_from_config(config);
   s.elements = std::move(d.elements);
   s.bonds = std::move(d.bonds);
@@ -148,7 +160,7 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   s.step = d.step;
   s.counters = d.counters;
   threads::configure_threads(opt.threads, s.elements.size());
-  RunState st;
+  RunState& st = sim->st_;
   st.unloading = unload_schedule(config);
   restore_run_state(d, latest->string(), st, s);
   st.lateral = lateral_gauge(s, st.rig, config.get_string("specimen.shape") != "box");
@@ -160,7 +172,7 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
     // Idempotent: a second resume with the same limit finds the run where the first left it.
     std::cout << "demcp: nothing to do: the run in " << dir.string() << " is at step " << s.step
               << ", its step limit is " << max_steps << "; give a larger --max-steps to continue it\n";
-    return {s.step, 0.0, false, stop_reason_name(StopReason::step_limit)};
+    return sim;
   }
   // The rows the resume keeps must be those the checkpoint was written after: otherwise the CSV (or the
   // config and checkpoints) came from another run.
@@ -177,9 +189,10 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   build_adjacency(s);
   RunOptions o = opt;
   o.out_dir = dir;
-  RunChecks checks = make_checks(config, s, st);
-  checks.restore(d.run_state_json, source);
-  return run_to_end(config, o, s, st, checks, &curve);
+  sim->checks_.emplace(make_checks(config, s, st));
+  sim->checks_->restore(d.run_state_json, source);
+  sim->driver_.emplace(config, o, s, st, *sim->checks_, &curve);
+  return sim;
 }
 
 }  // namespace demcp
