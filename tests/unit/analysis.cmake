@@ -8,3 +8,6 @@ demcp_add_test(test_localisation SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test
   LIBS demcp_analysis)
 demcp_add_test(test_curve_metrics_run SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_curve_metrics_run.cpp
   LIBS demcp_simulation)
+# Pole figures, inverse pole figures and fibre fractions of cubic crystals (demcp texture).
+demcp_add_test(test_texture SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_texture.cpp
+  LIBS demcp_analysis demcp_crystal)
