@@ -20,6 +20,7 @@
 #include "demcp/util/error.hpp"
 #include "demcp/util/output_files.hpp"
 #include "demcp/util/process.hpp"
+#include "texture_command.hpp"
 
 namespace fs = std::filesystem;
 using namespace demcp;
@@ -193,6 +194,8 @@ int main(int argc, char** argv) {
   bool fields_force = false;
   fields->add_flag("--force", fields_force, "Replace an earlier output VTU (never REF or CUR)");
 
+  const cli::TextureCommand texture = cli::add_texture_command(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -286,6 +289,7 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (*texture.app) return texture.execute();
     if (*bench) {
       const BenchResult r = run_bench(bench_opts);
       std::cout << (bench_json_out ? bench_json(r) : bench_text(r)) << "\n";

@@ -18,3 +18,6 @@ add_dependencies(test_input_faults demcp)
 # Idle threads sleep: the CPU time of `demcp bench` on 2 threads against 1 (a few seconds).
 demcp_add_test(test_threads_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_threads_cli.cpp LABEL cli)
 add_dependencies(test_threads_cli demcp)
+# demcp texture on synthetic frames: fibres, random orientations, the gauge section, bad input.
+demcp_add_test(test_texture_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_texture.cpp LIBS demcp_io demcp_crystal LABEL cli)
+add_dependencies(test_texture_cli demcp)

@@ -3,3 +3,7 @@ add_test(NAME Scripts.CalibrateCurve
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/test_calibrate_curve.py $<TARGET_FILE:demcp>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Scripts.CalibrateCurve PROPERTIES LABELS cli)
+add_test(NAME Scripts.TextureExampleFrame
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/test_texture_example_frame.py $<TARGET_FILE:demcp>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Scripts.TextureExampleFrame PROPERTIES LABELS cli)
