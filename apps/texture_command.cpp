@@ -80,16 +80,19 @@ int texture(const TextureArgs& a) {
   const FrameTexture t = frame_texture(frame, o);
   if (a.force) write_file_atomically(json, texture_json(frame, t, o));
   else write_new_file_atomically(json, texture_json(frame, t, o));
-  std::cout << fmt::format("{}: {} elements in the gauge section (of {}), {:g} to {:g} m along {}: {}\n", frame.string(),
-                           t.elements, t.frame_elements, t.gauge_from, t.gauge_to, o.axis, t.gauge_chosen_by)
-            << fmt::format("fibre fractions (tensile axis {} within {:g} deg): <100> {:.4f}, <110> {:.4f}, <111> {:.4f}; "
-                           "random texture: <100> {:.4f}, <110> {:.4f}, <111> {:.4f}\n",
-                           o.axis, o.fibre_tolerance * 180 / M_PI, t.fibre[0], t.fibre[1], t.fibre[2], t.random_fibre[0],
-                           t.random_fibre[1], t.random_fibre[2])
-            << fmt::format("maximum density: {{100}} {:.3g}, {{110}} {:.3g}, {{111}} {:.3g} m.r.d., inverse pole figure "
-                           "{:.3g} m.r.d.; {}\n",
-                           t.pole_figures[0].max(), t.pole_figures[1].max(), t.pole_figures[2].max(),
-                           t.inverse_pole_figure.max(), json.string());
+  std::cout << fmt::format("{}: {} elements in the gauge section (of {}), {:g} to {:g} m along {}: {}\n",
+                           frame.string(), t.elements, t.frame_elements, t.gauge_from, t.gauge_to, o.axis,
+                           t.gauge_chosen_by)
+            << fmt::format(
+                   "fibre fractions (tensile axis {} within {:g} deg): <100> {:.4f}, <110> {:.4f}, <111> {:.4f}; "
+                   "random texture: <100> {:.4f}, <110> {:.4f}, <111> {:.4f}\n",
+                   o.axis, o.fibre_tolerance * 180 / M_PI, t.fibre[0], t.fibre[1], t.fibre[2], t.random_fibre[0],
+                   t.random_fibre[1], t.random_fibre[2])
+            << fmt::format(
+                   "maximum density: {{100}} {:.3g}, {{110}} {:.3g}, {{111}} {:.3g} m.r.d., inverse pole figure "
+                   "{:.3g} m.r.d.; {}\n",
+                   t.pole_figures[0].max(), t.pole_figures[1].max(), t.pole_figures[2].max(),
+                   t.inverse_pole_figure.max(), json.string());
   // A replaced figure goes first, so that a failed drawing never leaves one of another frame.
   if (a.force) fs::remove(png);
   const std::string why_not = draw_texture_png(json, png, a.quiet);
@@ -103,7 +106,8 @@ int texture(const TextureArgs& a) {
 TextureCommand add_texture_command(CLI::App& app) {
   auto a = std::make_shared<TextureArgs>();
   auto* cmd = app.add_subcommand(
-      "texture", "Pole figures, inverse pole figure and fibre fractions of a frame's gauge section (crystal plasticity)");
+      "texture",
+      "Pole figures, inverse pole figure and fibre fractions of a frame's gauge section (crystal plasticity)");
   cmd->add_option("frame", a->frame, "Frame (.vtu written by demcp run with plasticity.model: slip)")->required();
   cmd->add_option("--out", a->out, "PNG to write, its .json beside it (default: beside FRAME, <FRAME>_texture.png)");
   cmd->add_option("--axis", a->axis, "Tensile axis, a sample axis (default z, the tensile rig's)")

@@ -37,7 +37,8 @@ def read_texture(path):
     grids.append(("inverse_pole_figure", t.get("inverse_pole_figure")))
     for name, g in grids:
         if not isinstance(g, dict) or any(k not in g for k in GRID_KEYS):
-            raise InputError(f"{path}: no complete '{name}' grid (keys {', '.join(GRID_KEYS)}): not written by demcp texture")
+            raise InputError(f"{path}: no complete '{name}' grid (keys {', '.join(GRID_KEYS)}): "
+                             "not written by demcp texture")
     for key in ("fibre_fractions", "random_fibre_fractions", "elements", "tensile_axis", "frame"):
         if key not in t:
             raise InputError(f"{path}: no '{key}': not written by demcp texture")

@@ -146,7 +146,8 @@ def main(argv):
     r, length = 2.5e-3, 20e-3
     radius = np.sqrt(rng.uniform(0, 1, a.elements)) * r
     angle = rng.uniform(0, 2 * math.pi, a.elements)
-    xyz = np.stack([radius * np.cos(angle), radius * np.sin(angle), rng.uniform(-length / 2, length / 2, a.elements)], 1)
+    z = rng.uniform(-length / 2, length / 2, a.elements)
+    xyz = np.stack([radius * np.cos(angle), radius * np.sin(angle), z], 1)
     q = orientations(np, rng, a.elements, a.fibre, math.radians(a.spread))
     write_vtu(np, a.out, xyz, {"radius": np.full(a.elements, 1e-4), "displacement": np.zeros((a.elements, 3)),
                                "orientation": q})

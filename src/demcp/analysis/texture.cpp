@@ -105,7 +105,8 @@ const std::array<Mat3, 24>& cubic_rotations() {
   static const std::array<Mat3, 24> rotations = [] {
     std::array<Mat3, 24> r;
     std::size_t count = 0;
-    const std::array<std::array<int, 3>, 6> permutations{{{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}}};
+    const std::array<std::array<int, 3>, 6> permutations{
+        {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}}};
     for (const auto& p : permutations)
       for (int signs = 0; signs < 8; ++signs) {
         Mat3 m = Mat3::Zero();
