@@ -18,6 +18,12 @@ add_dependencies(test_input_faults demcp)
 # Idle threads sleep: the CPU time of `demcp bench` on 2 threads against 1 (a few seconds).
 demcp_add_test(test_threads_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_threads_cli.cpp LABEL cli)
 add_dependencies(test_threads_cli demcp)
+<<<<<<< HEAD
 # Unload-reload: refusals of bad lists and fractions, and a resume mid-unload to the same bits.
 demcp_add_test(test_unload_reload_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_unload_reload.cpp LABEL cli)
 add_dependencies(test_unload_reload_cli demcp)
+=======
+# demcp texture on synthetic frames: fibres, random orientations, the gauge section, bad input.
+demcp_add_test(test_texture_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_texture.cpp LIBS demcp_io demcp_crystal LABEL cli)
+add_dependencies(test_texture_cli demcp)
+>>>>>>> work/texture
