@@ -129,7 +129,7 @@ void BM_CollectBondEvents(benchmark::State& state) {
   System s = problem(elements_arg(state)).system;
   for (auto _ : state) {
     cpu::collect_bond_events(s);
-    benchmark::DoNotOptimize(s.events.data());
+    benchmark::DoNotOptimize(s.bond_events.flagged.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * s.bonds.size()));
 }

@@ -20,7 +20,7 @@ function(demcp_add_component name)
   set_property(GLOBAL APPEND PROPERTY DEMCP_COMPONENTS demcp_${name})
 endfunction()
 
-foreach(concern core util config crystal analysis manybody io neighbor packing bonds backend dynamics loading simulation)
+foreach(concern core util config crystal analysis manybody io neighbor packing model bonds backend dynamics loading simulation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/demcp/${concern}/CMakeLists.txt)
     add_subdirectory(demcp/${concern})
   endif()
@@ -29,3 +29,14 @@ endforeach()
 get_property(_components GLOBAL PROPERTY DEMCP_COMPONENTS)
 add_library(demcp_lib INTERFACE)
 target_link_libraries(demcp_lib INTERFACE ${_components})
+
+# The declared graph of the components ("demcp_x: demcp_y;demcp_z" per line), read by the layering
+# test (tests/unit/layers/check_layers.cmake) against the folders' #include lines.
+set(_graph "")
+foreach(_component ${_components})
+  get_target_property(_links ${_component} LINK_LIBRARIES)
+  list(FILTER _links INCLUDE REGEX "^demcp_")
+  list(REMOVE_ITEM _links demcp_deps)
+  string(APPEND _graph "${_component}: ${_links}\n")
+endforeach()
+file(WRITE ${PROJECT_BINARY_DIR}/demcp_components.txt "${_graph}")

@@ -10,6 +10,7 @@
 #include "demcp/backend/cpu.hpp"
 #include "demcp/backend/threads.hpp"
 #include "demcp/bonds/events.hpp"
+#include "demcp/bonds/failure.hpp"
 #include "demcp/crystal/orientation.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/loading/elastic_probe.hpp"
@@ -164,7 +165,7 @@ TEST(ManyBodyPipeline, DamagedElementGivesNoNaNAndNoForce) {
   std::sort(failing.begin(), failing.end());
   failing.erase(std::unique(failing.begin(), failing.end()), failing.end());
   for (std::uint32_t b : failing) s.bonds.failing[b] = static_cast<std::uint8_t>(FailureMode::tension);
-  s.events = failing;
+  s.bond_events.flagged = failing;
   apply_bond_events(s);
   evaluate_forces(s, false);
   EXPECT_FALSE(s.manybody.pre[0].valid);

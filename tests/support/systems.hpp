@@ -5,7 +5,7 @@
 
 #include "demcp/bonds/network.hpp"
 #include "demcp/bonds/parallel_bond.hpp"
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 #include "demcp/packing/packing.hpp"
 
 namespace demcp::fixtures {

@@ -3,9 +3,10 @@
 
 #include <algorithm>
 
+#include "demcp/bonds/failure.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/bonds/parallel_bond.hpp"
-#include "demcp/dynamics/integrator.hpp"
+#include "demcp/model/damping.hpp"
 
 namespace demcp::cpu {
 
@@ -250,20 +251,20 @@ void half_kick_and_drift(System& s) {
 }
 
 void collect_bond_events(System& s) {
-  s.events.clear();
+  s.bond_events.flagged.clear();
   const auto& failing = s.bonds.failing;
   for (std::uint32_t b = 0; b < failing.size(); ++b)
-    if (failing[b]) s.events.push_back(b);
+    if (failing[b]) s.bond_events.flagged.push_back(b);
 }
 
 void collect_rewiring_pairs(System& s) {
-  s.new_pairs.clear();
+  s.rewiring.new_pairs.clear();
   for_each_pair(s.elements.x, bonding_cutoff(s), s.cell,
                 [&](std::uint32_t i, std::uint32_t j, const Vec3& branch, const std::array<std::int8_t, 3>& image) {
                   if (within_bonding_gap(s, i, j, branch) && find_bond(s, i, j) == no_bond)
-                    s.new_pairs.push_back({i, j, image});
+                    s.rewiring.new_pairs.push_back({i, j, image});
                 });
-  sort_pairs(s.new_pairs);
+  sort_pairs(s.rewiring.new_pairs);
 }
 
 namespace {

@@ -5,7 +5,7 @@
 // Each loop writes to arrays indexed by its own loop variable, so 1 or N threads give the same bits
 // (STYLE.md B6): bonds are evaluated into bond-indexed outputs, then each element gathers its own.
 #pragma once
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 
 namespace demcp::cpu {
 
@@ -48,9 +48,9 @@ void damp_and_half_kick(System& s);
 // Stages 1 and 2 of the step in one pass over the elements: the half kick, then x += dt v for all
 // elements (grips move at their prescribed velocity).
 void half_kick_and_drift(System& s);
-// Collects flagged bonds into s.events in id order.
+// Collects flagged bonds into s.bond_events.flagged in id order.
 void collect_bond_events(System& s);
-// Rewiring stage (MODEL.md §5): collects into s.new_pairs, sorted by (i, j), every pair within the
+// Rewiring stage (MODEL.md §5): collects into s.rewiring.new_pairs, sorted by (i, j), every pair within the
 // bonding gap that has no bond in any state (cell-grid search, serial: the order is fixed).
 void collect_rewiring_pairs(System& s);
 // Kinetic energy of all elements, translational and rotational (J), with the inertia the dynamics use

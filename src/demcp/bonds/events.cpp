@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "demcp/bonds/failure.hpp"
 #include "demcp/bonds/manybody_reference.hpp"
 #include "demcp/bonds/network.hpp"
 
@@ -28,14 +29,14 @@ Vec3 nearest_image(const Cell& cell, const Mat3& H_inv, const Vec3& d) {
 
 // A fresh stamp value marks "visited" without clearing the scratch arrays each time.
 std::uint32_t next_stamp(System& s) {
-  if (s.visit_stamp.size() < s.bonds.size()) s.visit_stamp.resize(s.bonds.size(), 0);
-  if (s.element_stamp.size() < s.elements.size()) s.element_stamp.resize(s.elements.size(), 0);
-  if (++s.stamp == 0) {
-    std::fill(s.visit_stamp.begin(), s.visit_stamp.end(), 0);
-    std::fill(s.element_stamp.begin(), s.element_stamp.end(), 0);
-    s.stamp = 1;
+  if (s.bond_events.visit_stamp.size() < s.bonds.size()) s.bond_events.visit_stamp.resize(s.bonds.size(), 0);
+  if (s.bond_events.element_stamp.size() < s.elements.size()) s.bond_events.element_stamp.resize(s.elements.size(), 0);
+  if (++s.bond_events.stamp == 0) {
+    std::fill(s.bond_events.visit_stamp.begin(), s.bond_events.visit_stamp.end(), 0);
+    std::fill(s.bond_events.element_stamp.begin(), s.bond_events.element_stamp.end(), 0);
+    s.bond_events.stamp = 1;
   }
-  return s.stamp;
+  return s.bond_events.stamp;
 }
 
 void harden(System& s, std::uint32_t b, double h) {
@@ -74,16 +75,16 @@ void harden_around(System& s, std::uint32_t b, const PackingScale& scale) {
     case HardeningScheme::neighbour:
     case HardeningScheme::next_nearest: {
       const std::uint32_t stamp = next_stamp(s);
-      s.visit_stamp[b] = stamp;
+      s.bond_events.visit_stamp[b] = stamp;
       harden(s, b, h.self_increment);
       // First shell: bonds sharing an element with b; second shell: sharing one with a first-shell bond.
       std::uint32_t first[2] = {B.i[b], B.j[b]};
-      std::vector<std::uint32_t>& ring = s.walk;
+      std::vector<std::uint32_t>& ring = s.bond_events.walk;
       ring.clear();
       for (std::uint32_t e : first)
         for_each_bond_of(s, e, [&](std::uint32_t c) {
-          if (s.visit_stamp[c] != stamp) {
-            s.visit_stamp[c] = stamp;
+          if (s.bond_events.visit_stamp[c] != stamp) {
+            s.bond_events.visit_stamp[c] = stamp;
             ring.push_back(c);
           }
         });
@@ -92,8 +93,8 @@ void harden_around(System& s, std::uint32_t b, const PackingScale& scale) {
         for (std::size_t k = 0; k < first_count; ++k)
           for (std::uint32_t e : {B.i[ring[k]], B.j[ring[k]]})
             for_each_bond_of(s, e, [&](std::uint32_t c) {
-              if (s.visit_stamp[c] != stamp) {
-                s.visit_stamp[c] = stamp;
+              if (s.bond_events.visit_stamp[c] != stamp) {
+                s.bond_events.visit_stamp[c] = stamp;
                 ring.push_back(c);
               }
             });
@@ -111,19 +112,19 @@ void harden_around(System& s, std::uint32_t b, const PackingScale& scale) {
       const std::uint32_t stamp = next_stamp(s);
       // Walk the element graph outwards from b's elements, keeping elements that can carry a bond
       // centre within reach; harden each bond met once.
-      std::vector<std::uint32_t>& frontier = s.walk;
+      std::vector<std::uint32_t>& frontier = s.bond_events.walk;
       frontier.assign({B.i[b], B.j[b]});
-      for (std::uint32_t el : frontier) s.element_stamp[el] = stamp;
+      for (std::uint32_t el : frontier) s.bond_events.element_stamp[el] = stamp;
       for (std::size_t k = 0; k < frontier.size(); ++k) {
         for_each_bond_of(s, frontier[k], [&](std::uint32_t c) {
-          if (s.visit_stamp[c] != stamp) {
-            s.visit_stamp[c] = stamp;
+          if (s.bond_events.visit_stamp[c] != stamp) {
+            s.bond_events.visit_stamp[c] = stamp;
             const double d = c == b ? 0.0 : distance(bond_centre(s, c));
             harden(s, c, exponential_hardening(h.h0, h.alpha, d, mean_diameter, h.cutoff));
           }
           for (std::uint32_t other : {B.i[c], B.j[c]}) {
-            if (s.element_stamp[other] == stamp) continue;
-            s.element_stamp[other] = stamp;
+            if (s.bond_events.element_stamp[other] == stamp) continue;
+            s.bond_events.element_stamp[other] = stamp;
             if (distance(e.x[other]) <= reach + 2 * r_max) frontier.push_back(other);
           }
         });
@@ -137,11 +138,11 @@ void apply_bond_events(System& s) {
   Bonds& B = s.bonds;
   const Elements& e = s.elements;
   const BondModel& bm = s.model.bond;
-  if (s.events.empty()) return;
+  if (s.bond_events.flagged.empty()) return;
   // Once per batch, not per event: a pass over all elements per re-formed bond was a fifth of a run's time.
   const PackingScale scale =
       s.model.hardening.scheme == HardeningScheme::exponential ? packing_scale(e) : PackingScale{0.0, 0.0};
-  for (std::uint32_t b : s.events) {
+  for (std::uint32_t b : s.bond_events.flagged) {
     const auto mode = static_cast<FailureMode>(B.failing[b]);
     B.failing[b] = 0;
     if (mode == FailureMode::tension) ++s.counters.broken_tension;
@@ -164,7 +165,7 @@ void apply_bond_events(System& s) {
       ++s.counters.failed_permanently;
     }
   }
-  s.events.clear();
+  s.bond_events.flagged.clear();
 }
 
 }  // namespace demcp

@@ -2,11 +2,11 @@
 // Bond events after the force evaluation: failure, reformation or permanent failure, and hardening
 // (MODEL.md §5). Applied serially in bond-id order, so results do not depend on the thread count.
 #pragma once
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 
 namespace demcp {
 
-// Processes the bonds listed in s.events (their failing flag says the mode).
+// Processes the bonds listed in s.bond_events.flagged (their failing flag says the mode).
 void apply_bond_events(System& s);
 
 // What the exponential scheme needs of the packing: the mean element diameter d̄ (its length scale)

@@ -5,15 +5,11 @@
 #include <cmath>
 #include <cstdint>
 
+#include "demcp/model/model.hpp"
+
 namespace demcp {
 
 enum class FailureMode : std::uint8_t { none = 0, tension = 1, shear = 2 };
-
-struct StrengthRules {
-  bool break_in_tension = true;
-  bool break_in_shear = true;
-  double tan_friction = 0.0;  // τ_c = c - (F_n/A) tan φ
-};
 
 // Tension is checked first: a bond over both limits counts as a tensile failure. Written without
 // branches, so the bond loop that calls it vectorises.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The many-body term's reference vector of a bond (re)formed or created during a run (MODEL.md §4).
 #pragma once
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 
 namespace demcp {
 

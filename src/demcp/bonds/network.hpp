@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "demcp/bonds/parallel_bond.hpp"
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 #include "demcp/neighbor/pair_search.hpp"
 
 namespace demcp {

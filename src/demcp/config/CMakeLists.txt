@@ -1,6 +1,6 @@
 demcp_add_component(config
-  SOURCES schema.cpp parameters.cpp config.cpp generate_docs.cpp
-  DEPENDS yaml-cpp)
+  SOURCES schema.cpp parameters.cpp config.cpp defaults.cpp generate_docs.cpp
+  DEPENDS demcp_util yaml-cpp)
 
 # Regenerates the configuration reference: demcp_config_docs docs/config.md
 add_executable(demcp_config_docs config_docs_main.cpp)

@@ -7,4 +7,5 @@ demcp_add_component(crystal SOURCES
   grains.cpp
   neper_tess.cpp
   orientation_file.cpp
+  DEPENDS demcp_util
 )

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 
 namespace demcp {
 

@@ -32,25 +32,17 @@
 #include <string>
 #include <vector>
 
-#include "demcp/core/bonds.hpp"
-#include "demcp/core/cell.hpp"
-#include "demcp/core/elements.hpp"
+#include "demcp/core/state.hpp"
 
 namespace demcp {
 
 inline constexpr std::uint32_t checkpoint_format_version = 3;
 
 
-// What a restart needs, as plain data. Of `bonds`, the per-step outputs force_j, torque_i and failing are not stored (the next force evaluation recomputes them): read_checkpoint sizes them
-// to m, zeroed; write_checkpoint ignores them.
-struct CheckpointData {
-  Elements elements;
-  Bonds bonds;
-  Cell cell;
-  double dt = 0;
-  double time = 0;
-  std::uint64_t step = 0;
-  BondCounters counters;
+// What a restart needs, as plain data: the run's State (the System's base) and what the run adds. Of
+// `bonds`, the per-step outputs force_j, torque_i and failing are not stored (the next force evaluation
+// recomputes them): read_checkpoint sizes them to m, zeroed; write_checkpoint ignores them.
+struct CheckpointData : State {
   std::uint64_t config_hash = 0;
   std::uint64_t rng_state = 0;
   // The loading machine's state, laid out by the caller (grip and marker element lists, peak stress...):

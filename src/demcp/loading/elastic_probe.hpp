@@ -4,7 +4,7 @@
 // loading/linear_response.hpp), Love–Weber stress, central differences give the 6×6 stiffness C.
 #pragma once
 #include "demcp/core/math.hpp"
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 
 namespace demcp {
 

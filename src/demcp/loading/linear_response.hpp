@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 
 namespace demcp {
 
@@ -77,7 +77,7 @@ ConjugateGradientResult conjugate_gradient(HessianProduct& A, const std::vector<
                                            DofVector& y, double bond_force, double tolerance, int max_iterations);
 
 // Mean unbalanced force / mean bond force of a residual r = S (f, t) in the scaled coordinates; an
-// element's unbalanced force counts its moment as M/R (unbalanced_magnitude, dynamics/system.hpp), as
+// element's unbalanced force counts its moment as M/R (unbalanced_magnitude, model/system.hpp), as
 // the run's quasi-static measure does.
 double residual_ratio(const DofVector& r, const HessianProduct& A, double bond_force);
 

@@ -8,7 +8,7 @@
 #pragma once
 #include <cstddef>
 
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 
 namespace demcp {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 #include "demcp/loading/linear_response.hpp"
 #include "demcp/packing/specimen.hpp"
 

@@ -22,27 +22,6 @@ namespace demcp {
 
 namespace {
 
-DirectionLaw direction_law_from_config(const Config& c, const std::string& prefix) {
-  const std::string type = c.get_string("anisotropy.type");
-  if (type == "none") return IsotropicDirection{};
-  if (type == "cubic_harmonic") return make_cubic_harmonic_law(c.get_real(prefix + ".beta"));
-  SpheroidDistribution d;
-  d.axes = c.get_string(prefix + ".axes") == "111" ? AxisSet::u111 : AxisSet::u100;
-  d.profile = c.get_string(prefix + ".profile") == "centred" ? SpheroidProfile::centred : SpheroidProfile::lobe;
-  d.combine = c.get_string(prefix + ".combine") == "sum" ? Combiner::sum : Combiner::max;
-  d.a_i = c.get_real(prefix + ".aspect");
-  d.a_j = 1.0;
-  return make_spheroid_law(d);
-}
-
-HardeningScheme hardening_scheme(const std::string& name) {
-  if (name == "self") return HardeningScheme::self;
-  if (name == "neighbour") return HardeningScheme::neighbour;
-  if (name == "next_nearest") return HardeningScheme::next_nearest;
-  if (name == "exponential") return HardeningScheme::exponential;
-  return HardeningScheme::none;
-}
-
 LatticeType lattice_type(const std::string& name) {
   if (name == "sc") return LatticeType::sc;
   if (name == "bcc") return LatticeType::bcc;
@@ -112,7 +91,7 @@ Model model_from_config(const Config& c) {
   b.shear_strength = c.get_real("bonds.shear_strength");
   b.rules.break_in_tension = c.get_bool("bonds.break_in_tension");
   b.rules.break_in_shear = c.get_bool("bonds.break_in_shear");
-  b.rules.tan_friction = std::tan(c.get_real("bonds.friction_angle_deg") * M_PI / 180.0);
+  b.rules.tan_friction = friction_coefficient(c.get_real("bonds.friction_angle_deg"));
   b.reform = c.get_bool("bonds.reform");
   b.reform_limit = c.get_real("bonds.reform_limit");
   b.gap_tolerance = c.get_real("bonds.gap_tolerance");
@@ -130,29 +109,18 @@ Model model_from_config(const Config& c) {
   m.damping.viscous = c.get_real("dynamics.viscous_damping");
   m.contact.enabled = c.get_bool("contact.enabled");
   ManyBodyModel& mb = m.manybody;
-  const std::string mb_type = c.get_string("manybody.type");
-  mb.type = mb_type == "volumetric"     ? ManyBodyType::volumetric
-            : mb_type == "local_strain" ? ManyBodyType::local_strain
-                                        : ManyBodyType::none;
+  mb.type = manybody_type(c.get_string("manybody.type"));
   mb.K_v = c.get_real("manybody.K_v");
   mb.dC11 = c.get_real("manybody.dC11");
   mb.dC12 = c.get_real("manybody.dC12");
   mb.dC44 = c.get_real("manybody.dC44");
   c.require(mb.type == ManyBodyType::local_strain || (mb.dC11 == 0 && mb.dC12 == 0 && mb.dC44 == 0),
             "manybody.dC11", "the cubic ΔC is used only by manybody.type local_strain; set it or leave ΔC at 0");
-  // Bulk solid fraction of the packing, for Ω_i of open specimens: the lattice's own (π/(3√2) FCC,
-  // π√3/8 BCC, π/6 SC), 1 − porosity for a random packing, random close packing for a file.
-  const std::string packing = c.get_string("packing.type");
-  mb.solid_fraction = packing == "fcc"      ? M_PI / (3.0 * std::sqrt(2.0))
-                      : packing == "bcc"    ? M_PI * std::sqrt(3.0) / 8.0
-                      : packing == "sc"     ? M_PI / 6.0
-                      : packing == "random" ? 1.0 - c.get_real("packing.porosity")
-                                            : 0.64;
+  mb.solid_fraction = bulk_solid_fraction(c.get_string("packing.type"), c.get_real("packing.porosity"));
   m.contact.modulus = c.get_real("contact.modulus");
   m.normal_law = direction_law_from_config(c, "anisotropy.normal");
   m.shear_law = direction_law_from_config(c, "anisotropy.shear");
-  m.boundary_bonds =
-      c.get_string("grains.boundary_bonds") == "mean" ? Model::BoundaryBonds::mean : Model::BoundaryBonds::contact_grain;
+  m.boundary_bonds = Model::boundary_bonds_rule(c.get_string("grains.boundary_bonds"));
   m.density = c.get_real("material.density");
   return m;
 }

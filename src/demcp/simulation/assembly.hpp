@@ -2,7 +2,7 @@
 // From a configuration to a ready System (MODEL.md §2): packing, specimen, grains, bonds, time step.
 #pragma once
 #include "demcp/config/config.hpp"
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 #include "demcp/packing/specimen.hpp"
 
 namespace demcp {

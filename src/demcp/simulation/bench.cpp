@@ -102,8 +102,8 @@ std::size_t system_bytes(const System& s) {
          held(B.tensile_strength) + held(B.shear_strength) + held(B.rest_length) + held(B.ref_branch) +
          held(B.branch_prev) + held(B.fs) + held(B.mt) + held(B.mb) + held(B.slip) + held(B.times_reformed) +
          held(B.state) + held(B.force_j) + held(B.torque_i) + held(B.failing) +
-         held(s.adjacency.offset) + held(s.adjacency.entries) + held(s.events) + held(s.visit_stamp) +
-         held(s.element_stamp) + held(s.walk) + held(s.manybody.X_active) +
+         held(s.adjacency.offset) + held(s.adjacency.entries) + held(s.bond_events.flagged) + held(s.bond_events.visit_stamp) +
+         held(s.bond_events.element_stamp) + held(s.bond_events.walk) + held(s.manybody.X_active) +
          held(s.manybody.x) + held(s.manybody.f) + held(s.manybody.slot) + held(s.manybody.pre) +
          held(s.manybody.omega) + held(s.manybody.dC);
 }

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 #include "demcp/loading/tensile.hpp"
 
 namespace demcp {

@@ -14,7 +14,7 @@
 #include "demcp/core/math.hpp"
 #include "demcp/crystal/cubic_fit.hpp"
 #include "demcp/crystal/direction_stiffness.hpp"
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 #include "demcp/loading/elastic_probe.hpp"
 #include "demcp/loading/stability.hpp"
 

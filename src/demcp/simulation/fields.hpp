@@ -4,7 +4,7 @@
 #pragma once
 #include <vector>
 
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 
 namespace demcp {
 

@@ -3,7 +3,7 @@
 #pragma once
 #include <filesystem>
 
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 #include "demcp/simulation/fields.hpp"
 
 namespace demcp {

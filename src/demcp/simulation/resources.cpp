@@ -11,7 +11,7 @@
 
 #include <fmt/format.h>
 
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 #include "demcp/packing/packing.hpp"
 #include "demcp/util/error.hpp"
 
@@ -90,7 +90,7 @@ std::size_t bytes_per_element(bool manybody) {
   const System s;
   const std::size_t stores = item(e.x) + item(e.x_ref) + item(e.v) + item(e.omega) + item(e.force) +
                              item(e.torque) + item(e.radius) + item(e.inv_mass) + item(e.inv_inertia) +
-                             item(e.grain) + item(e.motion) + item(s.adjacency.offset) + item(s.element_stamp);
+                             item(e.grain) + item(e.motion) + item(s.adjacency.offset) + item(s.bond_events.element_stamp);
   return stores + (manybody ? item(s.manybody.pre) + item(s.manybody.omega) : 0);
 }
 
@@ -101,7 +101,7 @@ std::size_t bytes_per_bond(bool manybody) {
                              item(b.tensile_strength) + item(b.shear_strength) + item(b.rest_length) +
                              item(b.branch_prev) + item(b.fs) + item(b.mt) + item(b.mb) + item(b.slip) +
                              item(b.times_reformed) + item(b.state) + item(b.force_j) + item(b.torque_i) +
-                             item(b.failing) + item(b.ref_branch) + 2 * item(s.adjacency.entries) + item(s.visit_stamp);
+                             item(b.failing) + item(b.ref_branch) + 2 * item(s.adjacency.entries) + item(s.bond_events.visit_stamp);
   // The many-body term keeps three vectors and a slot per bond end.
   const std::size_t term =
       2 * (item(s.manybody.X_active) + item(s.manybody.x) + item(s.manybody.f) + item(s.manybody.slot));

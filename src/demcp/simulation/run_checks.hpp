@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "demcp/analysis/integrity.hpp"
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 
 namespace demcp {
 

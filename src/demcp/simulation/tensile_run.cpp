@@ -189,13 +189,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
 
 CheckpointData checkpoint_of(const System& s) {
   CheckpointData d;
-  d.elements = s.elements;
-  d.bonds = s.bonds;
-  d.cell = s.cell;
-  d.dt = s.dt;
-  d.time = s.time;
-  d.step = s.step;
-  d.counters = s.counters;
+  static_cast<State&>(d) = s;
   return d;
 }
 
@@ -266,13 +260,7 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
                      "with a larger loading.max_strain or a lower loading.fracture_drop)");
   System s;
   s.model = model_from_config(config);
-  s.elements = std::move(d.elements);
-  s.bonds = std::move(d.bonds);
-  s.cell = d.cell;
-  s.dt = d.dt;
-  s.time = d.time;
-  s.step = d.step;
-  s.counters = d.counters;
+  static_cast<State&>(s) = std::move(static_cast<State&>(d));
   threads::configure_threads(opt.threads, s.elements.size());
   RunState st;
   unpack_run_state(d, latest->string(), st, s);

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "demcp/config/config.hpp"
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 #include "demcp/io/checkpoint.hpp"
 
 namespace demcp {

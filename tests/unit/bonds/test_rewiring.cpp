@@ -91,7 +91,7 @@ TEST(Rewiring, NewBondHasTheDirectionLawStiffnessAndNoForce) {
   Scene sc = scene();
   System& s = sc.s;
   cpu::collect_rewiring_pairs(s);
-  ASSERT_EQ(s.new_pairs.size(), 2u);
+  ASSERT_EQ(s.rewiring.new_pairs.size(), 2u);
   ASSERT_EQ(create_rewired_bonds(s), 2u);
   const double kn0 = 1.0 / (2 * R);
   // Within grain 0: the law at n in grain 0's crystal frame; across grains: the mean of both grains'.

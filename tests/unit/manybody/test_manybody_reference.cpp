@@ -59,7 +59,7 @@ double largest_term_force(System& s) {
 // The bonds fail in shear and re-form, as one step's events (in id order).
 void reform(System& s, std::vector<std::uint32_t> bonds) {
   for (std::uint32_t b : bonds) s.bonds.failing[b] = static_cast<std::uint8_t>(FailureMode::shear);
-  s.events = std::move(bonds);
+  s.bond_events.flagged = std::move(bonds);
   apply_bond_events(s);
 }
 
@@ -99,7 +99,7 @@ TEST(ManyBodyReference, RewiredBondCarriesNoTermForceWhereItsNeighbourhoodIsRela
   deform(s, rotation() * stretch());
   const double strained = largest_term_force(s);
   reform(s, all_bonds(s));
-  s.new_pairs = {pair};
+  s.rewiring.new_pairs = {pair};
   ASSERT_EQ(create_rewired_bonds(s), 1u);
   // Taken from the assembly geometry, its reference would strain both ends by about 1e-2 / 13.
   EXPECT_LT(largest_term_force(s), 1e-12 * strained);

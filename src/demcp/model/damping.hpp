@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Velocity Verlet with PFC local damping (MODEL.md §6, THEORY.md §6), one degree of freedom at a time.
+// PFC local damping (MODEL.md §6), one degree of freedom at a time: the law the step applies before its second half kick.
 #pragma once
 #include <cmath>
 

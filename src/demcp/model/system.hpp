@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: MIT
-// The System: a Model plus the State it acts on (elements, bonds, cell, clock, counters).
+// The System: a Model plus the State it acts on (core/state.hpp), with what the stages derive from
+// them (the bond adjacency, the terms' caches) and each stage's scratch.
 #pragma once
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
-#include "demcp/core/bonds.hpp"
-#include "demcp/core/cell.hpp"
-#include "demcp/core/elements.hpp"
-#include "demcp/dynamics/model.hpp"
-#include "demcp/neighbor/pair_search.hpp"
+#include "demcp/core/state.hpp"
 #include "demcp/manybody/local_strain_energy.hpp"
+#include "demcp/model/model.hpp"
+#include "demcp/neighbor/pair_search.hpp"
 
 namespace demcp {
 
@@ -35,7 +34,7 @@ struct StepMeasures {
   double unbalanced_ratio() const { return mean_bond_force > 0 ? mean_unbalanced_force / mean_bond_force : 0.0; }
 };
 
-// Precomputed data and scratch of the many-body term (THEORY.md §2.3), empty when it is off.
+// Precomputed data and scratch of the many-body term (docs/MODEL.md), empty when it is off.
 // Per adjacency entry k (element e, bond b): the reference vector X_active from e to the other end of b,
 // ± the bond's ref_branch (its branch at its last (re)formation), zero once b has failed (a zero vector
 // adds nothing to V, W or the forces, so failed bonds drop out without reordering); and e's term's
@@ -65,29 +64,34 @@ struct ContactList {
   double skin = 0;
 };
 
-struct System {
+// Scratch of the bond-event stage (backend collect_bond_events, then bonds/events.hpp
+// apply_bond_events), sized on first use.
+struct BondEventScratch {
+  std::vector<std::uint32_t> flagged;  // bonds whose criterion was met this step, in id order
+  std::vector<std::uint32_t> visit_stamp;    // for the hardening's neighbourhood walks, per bond
+  std::vector<std::uint32_t> element_stamp;  // the same, per element
+  std::uint32_t stamp = 0;
+  std::vector<std::uint32_t> walk;  // the walks' list
+};
+
+// Scratch of the rewiring stage (backend collect_rewiring_pairs, then bonds/rewiring.hpp).
+struct RewiringScratch {
+  std::vector<PairCandidate> new_pairs;  // unbonded pairs within the bonding gap, sorted
+};
+
+// The state (elements, bonds, cell, dt, time, step, counters: what a checkpoint saves) is the base.
+struct System : State {
   Model model;
-  Elements elements;
-  Bonds bonds;
   BondAdjacency adjacency;
-  Cell cell;
-  double dt = 0;
   // The run's time step as a fraction of the critical step at set-up (dynamics.safety_factor, or a fixed
   // dynamics.timestep over the critical step): rewiring keeps dt at most this fraction of the critical
   // step of the elements its new bonds stiffen (limit_timestep_to_new_bonds); 0 switches that off.
   double dt_fraction = 0;
-  double time = 0;
-  std::uint64_t step = 0;
-  BondCounters counters;
   StepMeasures measures;
   ManyBodyData manybody;
   ContactList contacts;
-  std::vector<std::uint32_t> events;  // scratch: bonds whose criterion was met this step, in id order
-  std::vector<PairCandidate> new_pairs;  // scratch: unbonded pairs within the bonding gap (rewiring), sorted
-  std::vector<std::uint32_t> visit_stamp;  // scratch for neighbourhood walks (hardening), per bond
-  std::vector<std::uint32_t> element_stamp;  // the same, per element
-  std::uint32_t stamp = 0;
-  std::vector<std::uint32_t> walk;  // scratch list for the same walks
+  BondEventScratch bond_events;
+  RewiringScratch rewiring;
 };
 
 }  // namespace demcp

@@ -1,0 +1,1 @@
+demcp_add_component(model SOURCES model.cpp DEPENDS demcp_config demcp_crystal demcp_manybody demcp_neighbor)
