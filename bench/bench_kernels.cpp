@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "demcp/analysis/local_strain.hpp"
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/backend/threads.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/bonds/parallel_bond.hpp"
@@ -78,7 +78,7 @@ void BM_EvaluateBonds(benchmark::State& state) {
   set_threads(static_cast<int>(state.range(1)));
   System s = problem(elements_arg(state)).system;
   for (auto _ : state) {
-    cpu::evaluate_bonds(s);
+    backend::evaluate_bonds(s);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * s.bonds.size()));
@@ -89,7 +89,7 @@ void BM_GatherForces(benchmark::State& state) {
   set_threads(static_cast<int>(state.range(1)));
   System s = problem(elements_arg(state)).system;
   for (auto _ : state) {
-    cpu::gather_forces(s);
+    backend::gather_forces(s);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * s.elements.size()));
@@ -103,7 +103,7 @@ void BM_DampForces(benchmark::State& state) {
   // to iteration instead of shrinking into denormals.
   s.model.damping.local = 0;
   for (auto _ : state) {
-    cpu::damp_forces(s);
+    backend::damp_forces(s);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * s.elements.size()));
@@ -117,8 +117,8 @@ void BM_IntegratorStages(benchmark::State& state) {
   s.dt = 0;  // with α = 0 (BM_DampForces), the loops run in full and the state stays the same
   s.model.damping.local = 0;
   for (auto _ : state) {
-    cpu::half_kick_and_drift(s);
-    cpu::damp_and_half_kick(s);
+    backend::half_kick_and_drift(s);
+    backend::damp_and_half_kick(s);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * s.elements.size()));
@@ -128,7 +128,7 @@ BENCHMARK(BM_IntegratorStages)->Apply(sizes_threads);
 void BM_CollectBondEvents(benchmark::State& state) {
   System s = problem(elements_arg(state)).system;
   for (auto _ : state) {
-    cpu::collect_bond_events(s);
+    backend::collect_bond_events(s);
     benchmark::DoNotOptimize(s.bond_events.flagged.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * s.bonds.size()));

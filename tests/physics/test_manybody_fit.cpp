@@ -11,7 +11,7 @@
 #include <random>
 #include <string>
 
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/simulation/assembly.hpp"
 #include "demcp/simulation/calibration.hpp"
@@ -38,7 +38,7 @@ const FitResult& copper_fit() {
 }
 
 double total_energy(const System& s) {
-  return cpu::kinetic_energy(s) + cpu::bond_energy(s) + cpu::manybody_energy(s);
+  return backend::kinetic_energy(s) + backend::bond_energy(s) + backend::manybody_energy(s);
 }
 
 // Fits each metal of `ids` (all metals of the table when empty) and checks each within 2 % and stable.

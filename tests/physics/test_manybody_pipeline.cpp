@@ -7,7 +7,7 @@
 #include <random>
 
 #include "../support/systems.hpp"
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/backend/threads.hpp"
 #include "demcp/bonds/events.hpp"
 #include "demcp/bonds/failure.hpp"
@@ -25,7 +25,7 @@ System fcc_with_manybody(int cells, double k, const ManyBodyModel& mb) {
   fixtures::set_force_stiffness(s, k, 0.0);
   s.model.bond.moment_factor = 0.0;
   s.model.manybody = mb;
-  cpu::refresh_manybody(s);
+  backend::refresh_manybody(s);
   return s;
 }
 
@@ -57,7 +57,7 @@ void perturb_positions(System& s, double amplitude, unsigned seed) {
 }
 
 double total_energy(const System& s) {
-  return cpu::kinetic_energy(s) + cpu::bond_energy(s) + cpu::manybody_energy(s);
+  return backend::kinetic_energy(s) + backend::bond_energy(s) + backend::manybody_energy(s);
 }
 
 // Largest |E(t) − E(0)| of an undamped run of the given duration.
@@ -106,7 +106,7 @@ TEST(ManyBodyPipeline, RotatedGrainGivesTheRotatedTarget) {
   s.model.bond.moment_factor = 0.0;
   s.model.grain_g = {g};
   s.model.manybody = copper_model_C();
-  cpu::refresh_manybody(s);
+  backend::refresh_manybody(s);
   expect_stiffness(probe(s), rotate_voigt_stiffness(cubic_voigt(168.4, 121.4, 75.4), R));
 }
 
@@ -140,7 +140,7 @@ TEST(ManyBodyPipeline, UndampedRunConservesEnergyToSecondOrder) {
   System check = s;
   check.dt = 0.02;
   evaluate_forces(check, false);
-  const double kinetic0 = cpu::kinetic_energy(check);
+  const double kinetic0 = backend::kinetic_energy(check);
   for (int n = 0; n < 5000; ++n) step(check, false);
   EXPECT_LT(total_energy(check), 2.0 * kinetic0);  // no blow-up: the energy is about the initial one
   EXPECT_LT(coarse, 0.05 * kinetic0);
@@ -172,7 +172,7 @@ TEST(ManyBodyPipeline, DamagedElementGivesNoNaNAndNoForce) {
   for (std::uint32_t k = first; k < last; ++k) EXPECT_EQ(s.manybody.f[k], Vec3::Zero());
   EXPECT_EQ(s.elements.force[isolated], Vec3::Zero());
   for (std::size_t e = 0; e < s.elements.size(); ++e) ASSERT_TRUE(s.elements.force[e].allFinite()) << e;
-  EXPECT_TRUE(std::isfinite(cpu::manybody_energy(s)));
+  EXPECT_TRUE(std::isfinite(backend::manybody_energy(s)));
 }
 
 TEST(ManyBodyPipeline, OneAndTwoThreadsGiveTheSameBits) {

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "../support/systems.hpp"
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/loading/linear_response.hpp"
 #include "demcp/loading/stability.hpp"
 
@@ -48,7 +48,7 @@ System copper_local_strain_t3() {
   s.model.manybody.dC11 = 17.6;
   s.model.manybody.dC12 = 53.18;
   s.model.manybody.dC44 = 0.0;
-  cpu::refresh_manybody(s);
+  backend::refresh_manybody(s);
   return s;
 }
 
@@ -59,7 +59,7 @@ System copper_pair_only_t3() {
   s.model.bond.moment_factor = moment_factor_for_bend(0.1, 89.6, s);
   s.model.manybody.type = ManyBodyType::volumetric;
   s.model.manybody.K_v = 17.6;
-  cpu::refresh_manybody(s);
+  backend::refresh_manybody(s);
   return s;
 }
 

@@ -3,13 +3,14 @@
 // has moved half the skin; forces evaluated per contact, then gathered per element in contact order.
 #include <algorithm>
 
+#include "demcp/backend/backend.hpp"
 #include "demcp/backend/cpu.hpp"
 #include "demcp/backend/gather.hpp"
 #include "demcp/bonds/contact.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/neighbor/pair_search.hpp"
 
-namespace demcp::cpu {
+namespace demcp::backend {
 
 namespace {
 
@@ -75,11 +76,11 @@ void evaluate_contacts(System& s) {
   }
 }
 
-void gather_contact_forces(System& s) {
+void cpu::gather_contact_forces(System& s) {
   const ContactList& c = s.contacts;
   add_gathered_forces(s.elements, c.adjacency, [&](std::uint32_t, std::uint32_t entry) {
     return (entry & 1u) ? c.force_j[entry >> 1] : Vec3(-c.force_j[entry >> 1]);
   });
 }
 
-}  // namespace demcp::cpu
+}  // namespace demcp::backend

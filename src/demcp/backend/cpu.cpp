@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "demcp/backend/backend.hpp"
 #include "demcp/backend/cpu.hpp"
 
 #include <algorithm>
@@ -8,7 +9,7 @@
 #include "demcp/bonds/parallel_bond.hpp"
 #include "demcp/model/damping.hpp"
 
-namespace demcp::cpu {
+namespace demcp::backend {
 
 namespace {
 // How far ahead the loops that gather scattered data prefetch it: in blocks of bonds or in elements
@@ -162,8 +163,8 @@ void gather_forces(System& s) {
     e.force[el] = f;
     e.torque[el] = t;
   }
-  gather_manybody_forces(s);
-  if (s.model.contact.enabled) gather_contact_forces(s);
+  cpu::gather_manybody_forces(s);
+  if (s.model.contact.enabled) cpu::gather_contact_forces(s);
 }
 
 void measure_balance(System& s) {
@@ -296,4 +297,4 @@ double bond_energy(const System& s) {
   return u;
 }
 
-}  // namespace demcp::cpu
+}  // namespace demcp::backend

@@ -7,7 +7,7 @@
 #include "demcp/core/bonds.hpp"
 #include "demcp/core/elements.hpp"
 
-namespace demcp::cpu {
+namespace demcp::backend::cpu {
 
 // Adds to each element's resultant force the sum of force_of(k, entry) over the entries k of its list
 // in adj, in list order: the same bits for any thread count.
@@ -23,4 +23,4 @@ void add_gathered_forces(Elements& e, const BondAdjacency& adj, ForceOf&& force_
   }
 }
 
-}  // namespace demcp::cpu
+}  // namespace demcp::backend::cpu

@@ -5,12 +5,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "demcp/backend/backend.hpp"
 #include "demcp/backend/cpu.hpp"
 #include "demcp/backend/gather.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/crystal/orientation.hpp"
 
-namespace demcp::cpu {
+namespace demcp::backend {
 
 namespace {
 
@@ -143,7 +144,7 @@ Vec3 manybody_pair_force(const System& s, std::uint32_t b) {
   return M.f[M.slot[2 * b]] - M.f[M.slot[2 * b + 1]];
 }
 
-void gather_manybody_forces(System& s) {
+void cpu::gather_manybody_forces(System& s) {
   if (!manybody_on(s)) return;
   const ManyBodyData& M = s.manybody;
   // Entry k of an element's list, code c: the other end's term acts on the element through entry
@@ -197,4 +198,4 @@ double manybody_energy(const System& s) {
   return energy;
 }
 
-}  // namespace demcp::cpu
+}  // namespace demcp::backend

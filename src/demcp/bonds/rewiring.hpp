@@ -8,7 +8,7 @@
 
 namespace demcp {
 
-// Appends a bond for each pair of s.rewiring.new_pairs (cpu::collect_rewiring_pairs), in that sorted order:
+// Appends a bond for each pair of s.rewiring.new_pairs (backend::collect_rewiring_pairs), in that sorted order:
 // stress-free at the current geometry, stiffness from its direction in the grains' crystal frame,
 // the configured strengths; counts them in s.counters.created. Rebuilds the per-element bond lists and
 // marks the contact list and the many-body data stale when it created any. Returns how many.

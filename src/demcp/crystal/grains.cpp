@@ -146,9 +146,7 @@ std::vector<int> assign_grains(const std::vector<Vec3>& points, const std::vecto
     throw InputError(fmt::format("grain assignment: {} weights for {} seeds", weights.size(), seeds.size()));
   const SeedGrid grid(seeds, weights);
   std::vector<int> grain(points.size());
-  const auto n = static_cast<std::ptrdiff_t>(points.size());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t p = 0; p < n; ++p) grain[p] = grid.nearest(points[p]);
+  for (std::size_t p = 0; p < points.size(); ++p) grain[p] = grid.nearest(points[p]);
   return grain;
 }
 

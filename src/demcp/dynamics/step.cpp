@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
+#include "demcp/bonds/bond_end.hpp"
 #include "demcp/bonds/contact.hpp"
 #include "demcp/bonds/events.hpp"
 #include "demcp/bonds/network.hpp"
@@ -13,33 +14,28 @@
 
 namespace demcp {
 
-namespace {
-
-// Stages 3 and 4: every contribution to each element's resultant force and moment, undamped.
 void accumulate_forces(System& s) {
-  cpu::evaluate_bonds(s);      // bond springs and failure criteria, per bond
-  cpu::evaluate_manybody(s);   // local-strain term: per element, its forces on its neighbours
-  if (s.model.contact.enabled) cpu::evaluate_contacts(s);  // compression-only contact of unbonded pairs
-  cpu::gather_forces(s);       // resultant force and moment per element (bonds, term, contacts)
+  backend::evaluate_bonds(s);      // bond springs and failure criteria, per bond
+  backend::evaluate_manybody(s);   // local-strain term: per element, its forces on its neighbours
+  if (s.model.contact.enabled) backend::evaluate_contacts(s);  // compression-only contact of unbonded pairs
+  backend::gather_forces(s);       // resultant force and moment per element (bonds, term, contacts)
 }
-
-}  // namespace
 
 void evaluate_forces(System& s, bool measure) {
   accumulate_forces(s);
-  if (measure) cpu::measure_balance(s);
-  cpu::damp_forces(s);  // local and viscous damping on free elements
+  if (measure) backend::measure_balance(s);
+  backend::damp_forces(s);  // local and viscous damping on free elements
 }
 
 void step(System& s, bool measure) {
-  cpu::half_kick_and_drift(s);   // 1. v(t) -> v(t + dt/2); 2. x(t) -> x(t + dt), grips at their prescribed velocity
+  backend::half_kick_and_drift(s);   // 1. v(t) -> v(t + dt/2); 2. x(t) -> x(t + dt), grips at their prescribed velocity
   accumulate_forces(s);          // 3-4. forces at t + dt
-  if (measure) cpu::measure_balance(s);  // grip reactions, unbalanced-force ratio (undamped resultants)
-  cpu::damp_and_half_kick(s);    // 5. local damping (with v(t + dt/2)); 6. v(t + dt/2) -> v(t + dt)
-  cpu::collect_bond_events(s);   // 7. bonds over their strength, in id order
+  if (measure) backend::measure_balance(s);  // grip reactions, unbalanced-force ratio (undamped resultants)
+  backend::damp_and_half_kick(s);    // 5. local damping (with v(t + dt/2)); 6. v(t + dt/2) -> v(t + dt)
+  backend::collect_bond_events(s);   // 7. bonds over their strength, in id order
   apply_bond_events(s);          // 8. break, reform or fail for good; harden
   if (s.model.bond.rewiring && (s.step + 1) % static_cast<std::uint64_t>(s.model.bond.rewiring_interval) == 0) {
-    cpu::collect_rewiring_pairs(s);  // 9. unbonded pairs within the bonding gap, every rewiring_interval steps
+    backend::collect_rewiring_pairs(s);  // 9. unbonded pairs within the bonding gap, every rewiring_interval steps
     const auto first_new = static_cast<std::uint32_t>(s.bonds.size());
     if (create_rewired_bonds(s) > 0)  // 10. new stress-free bonds, in pair order
       limit_timestep_to_new_bonds(s, first_new);  // the elements they join are stiffer now
@@ -54,31 +50,27 @@ namespace {
 // k_tr (N/m) and k_rot (N m/rad). An intact bond adds its springs; with contact on, its normal spring
 // is at least the contact's, which takes over when the bond fails (a failed bond's pair adds the
 // contact alone): a step stable for the bonds stays stable once they break and the pairs touch.
-void add_bond_stiffness(const System& s, std::uint32_t b, std::uint32_t el, Vec3& k_tr, Vec3& k_rot) {
+void add_bond_stiffness(const System& s, const BondEnd& end, Vec3& k_tr, Vec3& k_rot) {
   const Elements& e = s.elements;
   const Bonds& B = s.bonds;
+  const std::uint32_t b = end.bond;
   const bool intact = B.state[b] == BondState::intact;
   const bool contact = s.model.contact.enabled;
   if (!intact && !contact) return;
-  const Vec3 branch = bond_branch(s, b);
-  const double l = branch.norm();
-  const Vec3 n = branch / l;
-  const Vec3 n2 = n.cwiseProduct(n);
+  const Vec3 n2 = end.n.cwiseProduct(end.n);
   if (!intact) {
     k_tr += contact_stiffness(s.model.contact.modulus, e.radius[B.i[b]], e.radius[B.j[b]]) * n2;
     return;
   }
   const double mf = s.model.bond.moment_factor;
   const Vec3 t2 = Vec3::Ones() - n2;
-  const BondSection sec = bond_section(bond_radius(s, b));
+  const BondSection& sec = end.section;
   double kn = B.kn[b] * sec.area;
   const double ks = B.ks[b] * sec.area;
   if (contact) kn = std::max(kn, contact_stiffness(s.model.contact.modulus, e.radius[B.i[b]], e.radius[B.j[b]]));
   const double k_bend = mf * B.kn[b] * sec.inertia, k_twist = mf * B.ks[b] * sec.polar;
-  const double gap = l - e.radius[B.i[b]] - e.radius[B.j[b]];
-  const double arm = e.radius[el] + 0.5 * gap;
   k_tr += kn * n2 + ks * t2;
-  k_rot += (ks * arm * arm + k_bend) * t2 + k_twist * n2;
+  k_rot += (ks * end.arm * end.arm + k_bend) * t2 + k_twist * n2;
 }
 
 // √2 min(√(m/K_tr), √(I/K_rot)) of one element (infinite without stiffness).
@@ -93,12 +85,12 @@ double element_step(const Elements& e, std::size_t el, double kt, double kr) {
 
 double critical_timestep(const System& s) {
   const Elements& e = s.elements;
-  const Bonds& B = s.bonds;
   std::vector<Vec3> k_tr(e.size(), Vec3::Zero()), k_rot(e.size(), Vec3::Zero());
-  for (std::uint32_t b = 0; b < B.size(); ++b)
-    for (std::uint32_t el : {B.i[b], B.j[b]}) add_bond_stiffness(s, b, el, k_tr[el], k_rot[el]);
+  for_each_bond_end(s, s.model.contact.enabled, [&](const BondEnd& end) {
+    add_bond_stiffness(s, end, k_tr[end.element], k_rot[end.element]);
+  });
   std::vector<double> k_manybody(e.size(), 0.0);
-  cpu::add_manybody_stiffness(s, k_manybody);
+  backend::add_manybody_stiffness(s, k_manybody);
   double dt = INFINITY;
   for (std::size_t el = 0; el < e.size(); ++el) {
     if (e.motion[el] != Motion::free) continue;
@@ -111,7 +103,7 @@ double element_critical_timestep(const System& s, std::uint32_t el) {
   Vec3 k_tr = Vec3::Zero(), k_rot = Vec3::Zero();
   const BondAdjacency& adj = s.adjacency;
   for (std::uint32_t k = adj.offset[el]; k < adj.offset[el + 1]; ++k)
-    add_bond_stiffness(s, adj.entries[k] >> 1, el, k_tr, k_rot);
+    add_bond_stiffness(s, bond_end(s, adj.entries[k] >> 1, el), k_tr, k_rot);
   return element_step(s.elements, el, k_tr.maxCoeff(), k_rot.maxCoeff());
 }
 

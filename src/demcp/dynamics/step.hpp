@@ -4,6 +4,10 @@
 
 namespace demcp {
 
+// Stages 3 and 4 of the step: every contribution to each element's resultant force and moment,
+// undamped (bonds, many-body term, contacts), and the bonds' failure flags.
+void accumulate_forces(System& s);
+
 // Force evaluation as the step does it (stages 3-5: resultants, then damping, which uses the current
 // velocities), for set-up, resume and the probes; measure fills s.measures (grip reactions and the
 // quasi-static figures).
@@ -14,7 +18,7 @@ void step(System& s, bool measure);
 
 // Critical time step estimate from per-element stiffness sums (THEORY.md §6):
 // √2 · min_i min(√(m_i/K_tr,i), √(I_i/K_rot,i)), exact for FCC bonded spheres (T8). K_tr includes
-// the many-body term's bound (cpu::add_manybody_stiffness), so refresh_manybody must be current.
+// the many-body term's bound (backend::add_manybody_stiffness), so refresh_manybody must be current.
 // With contact on, every bond's normal spring counts at least the contact's stiffness and a failed
 // bond's pair the contact's: the contacts that take over from failed bonds are foreseen, those of
 // pairs never bonded are not.

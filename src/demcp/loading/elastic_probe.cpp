@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/loading/linear_response.hpp"
 
@@ -18,7 +18,7 @@ Mat3 love_weber_stress(const System& s) {
     if (B.state[b] != BondState::intact) continue;
     // Force on i by j is -(bond force + many-body pair force); branch l = x_j - x_i (its value at the
     // last evaluation).
-    sigma -= (B.force_j[b] + cpu::manybody_pair_force(s, b)) * B.branch_prev[b].transpose();
+    sigma -= (B.force_j[b] + backend::manybody_pair_force(s, b)) * B.branch_prev[b].transpose();
   }
   sigma /= s.cell.volume();
   return 0.5 * (sigma + sigma.transpose());
@@ -80,8 +80,7 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
   const DofVector scale = jacobi_scale(rest);
   const double h = settings.strain;
   const bool parallel_components = reference.elements.size() <= 4096;
-#pragma omp parallel for schedule(dynamic) if (parallel_components)
-  for (int J = 0; J < 6; ++J) {
+  backend::for_each_task(6, [&](int J) {
     const auto strained = [&](double strain) {
       System s = rest;
       const Mat3 F = Mat3::Identity() + voigt_strain(J, strain);
@@ -113,7 +112,7 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
     const Vec6 relaxation_plus = voigt_stress(love_weber_stress(A.displaced(y, 1.0)));
     const Vec6 relaxation_minus = voigt_stress(love_weber_stress(A.displaced(y, -1.0)));
     c.relaxed = c.affine + (relaxation_plus - relaxation_minus) / (2 * h);
-  }
+  }, parallel_components);
   StiffnessMeasurement out;
   out.max_iterations_used = 0;
   out.worst_residual = 0;

@@ -4,9 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "demcp/backend/cpu.hpp"
-#include "demcp/bonds/network.hpp"
-#include "demcp/bonds/parallel_bond.hpp"
+#include "demcp/backend/backend.hpp"
+#include "demcp/bonds/bond_end.hpp"
 #include "demcp/dynamics/step.hpp"
 
 namespace demcp {
@@ -20,21 +19,17 @@ std::vector<std::uint32_t> free_elements(const System& s) {
 
 ElementStiffness element_stiffness(const System& s) {
   const Elements& e = s.elements;
+  const Bonds& B = s.bonds;
   const double mf = s.model.bond.moment_factor;
   ElementStiffness k{std::vector<double>(e.size(), 0.0), std::vector<double>(e.size(), 0.0)};
-  const Bonds& B = s.bonds;
-  for (std::uint32_t b = 0; b < B.size(); ++b) {
-    if (B.state[b] != BondState::intact) continue;
-    const BondSection sec = bond_section(bond_radius(s, b));
+  for_each_bond_end(s, false, [&](const BondEnd& end) {
+    const std::uint32_t b = end.bond, el = end.element;
+    const BondSection& sec = end.section;
     const double kn = B.kn[b] * sec.area, ks = B.ks[b] * sec.area;
-    const double gap = bond_branch(s, b).norm() - e.radius[B.i[b]] - e.radius[B.j[b]];
-    for (std::uint32_t el : {B.i[b], B.j[b]}) {
-      const double arm = e.radius[el] + 0.5 * gap;
-      k.translation[el] += std::max(kn, ks);
-      k.rotation[el] += ks * arm * arm + mf * std::max(B.kn[b] * sec.inertia, B.ks[b] * sec.polar);
-    }
-  }
-  cpu::add_manybody_stiffness(s, k.translation);
+    k.translation[el] += std::max(kn, ks);
+    k.rotation[el] += ks * end.arm * end.arm + mf * std::max(B.kn[b] * sec.inertia, B.ks[b] * sec.polar);
+  });
+  backend::add_manybody_stiffness(s, k.translation);
   return k;
 }
 
@@ -88,10 +83,7 @@ const System& HessianProduct::displaced(const DofVector& v, double h) {
     e.x[el] += h * scale_.segment<3>(6 * k).cwiseProduct(v.segment<3>(6 * k));
     e.omega[el] = h * scale_.segment<3>(6 * k + 3).cwiseProduct(v.segment<3>(6 * k + 3)) / work_.dt;  // rotation this "step"
   }
-  cpu::evaluate_bonds(work_);
-  cpu::evaluate_manybody(work_);
-  if (work_.model.contact.enabled) cpu::evaluate_contacts(work_);
-  cpu::gather_forces(work_);
+  accumulate_forces(work_);
   return work_;
 }
 

@@ -27,7 +27,7 @@ struct StabilityReport {
 };
 
 // Runs the check on a copy of `s`: damping and failure off, positions and rotations perturbed about
-// the current state. The many-body data of `s` must be current (cpu::refresh_manybody).
+// the current state. The many-body data of `s` must be current (backend::refresh_manybody).
 // Deterministic (fixed start vector).
 StabilityReport check_stability(const System& s, const StabilitySettings& settings = {});
 

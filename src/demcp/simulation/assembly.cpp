@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/crystal/grains.hpp"
 #include "demcp/crystal/orientation.hpp"
@@ -302,7 +302,7 @@ Assembly build_assembly(const Config& c) {
   if (s.bonds.size() == 0)
     throw InputError("key 'bonds.gap_tolerance': no bonds were formed; increase it or check the packing");
   for (std::size_t k = 0; k < e.size(); ++k) e.x_ref[k] = e.x[k];
-  cpu::refresh_manybody(s);  // reference vectors of the many-body term: the assembled geometry
+  backend::refresh_manybody(s);  // reference vectors of the many-body term: the assembled geometry
   a.critical_dt = critical_timestep(s);
   const double dt_user = c.get_real("dynamics.timestep");
   const double safety = c.get_real("dynamics.safety_factor");

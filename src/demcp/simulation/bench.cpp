@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/backend/threads.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/dynamics/step.hpp"
@@ -86,7 +86,7 @@ BenchProblem make_bench_problem(std::size_t elements, std::uint64_t seed, bool m
     s.model.manybody.dC12 = 46.0e9;
     s.model.manybody.dC44 = 0.0;
   }
-  cpu::refresh_manybody(s);
+  backend::refresh_manybody(s);
   s.dt = 0.5 * critical_timestep(s);
   p.rig = setup_tensile(s, geometry, kGripVelocity, 2.0 * b);
   evaluate_forces(s, false);

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "demcp/analysis/local_strain.hpp"
+#include "demcp/backend/parallel.hpp"
 #include "demcp/bonds/network.hpp"
 
 namespace demcp {
@@ -39,8 +40,7 @@ ElementFields compute_cage_fields(const Cages& cages, const std::vector<Vec3>& x
   f.F_macro = macroscopic_gradient(x_ref, x);
   const BondAdjacency& adj = cages.adj;
   constexpr int max_neighbours = 64;
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t ei = 0; ei < static_cast<std::ptrdiff_t>(n); ++ei) {
+  backend::for_each_index(static_cast<std::ptrdiff_t>(n), [&](std::ptrdiff_t ei) {
     const auto e = static_cast<std::size_t>(ei);
     std::array<Vec3, max_neighbours> X, y;
     int count = 0;
@@ -59,7 +59,7 @@ ElementFields compute_cage_fields(const Cages& cages, const std::vector<Vec3>& x
     f.shear_strain[e] = ls.shear_von_mises;
     f.volumetric_strain[e] = ls.volumetric;
     f.d2min_affine[e] = d2min_affine(X.data(), y.data(), count, f.F_macro);
-  }
+  });
   return f;
 }
 

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/simulation/assembly.hpp"
@@ -53,7 +53,7 @@ ManyBodyFitCell manybody_fit_cell(const Config& base) {
   const Config c = fit_cell_config(base);
   ManyBodyFitCell cell{build_assembly(c).system, {}, probe_settings(c), c.get_real("dynamics.safety_factor")};
   cell.paired.model.manybody = ManyBodyModel{};
-  cpu::refresh_manybody(cell.paired);
+  backend::refresh_manybody(cell.paired);
   cell.pair_alone = measure_elastic(cell.paired, cell.settings);
   return cell;
 }
@@ -80,7 +80,7 @@ FitResult fit_manybody_model(const CubicTarget& target, const ManyBodyFitCell& c
   const auto with_term = [&](const ManyBodyModel& term) {
     System s = paired;
     s.model.manybody = term;
-    cpu::refresh_manybody(s);
+    backend::refresh_manybody(s);
     s.dt = safety * critical_timestep(s);
     return s;
   };

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "demcp/analysis/curve_metrics.hpp"
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/backend/threads.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/io/atomic_file.hpp"
@@ -361,7 +361,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   };
   auto record = [&]() {
     const TensileReading r = read_tensile(s, rig);
-    const double ke = cpu::kinetic_energy(s);
+    const double ke = backend::kinetic_energy(s);
     if (!std::isfinite(r.stress) || !std::isfinite(ke)) check_finite(s);
     const double ratio = s.measures.unbalanced_ratio();
     const BondCounters& c = s.counters;
@@ -370,7 +370,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
                           static_cast<double>(c.broken_tension + c.broken_shear), static_cast<double>(c.reformed),
                           ke, ratio, static_cast<double>(c.broken_tension), static_cast<double>(c.broken_shear),
                           static_cast<double>(c.failed_permanently), static_cast<double>(c.created),
-                          cpu::free_kinetic_energy(s)};
+                          backend::free_kinetic_energy(s)};
     csv.row(row);
     if (s.step % static_cast<std::uint64_t>(record_every) == 0) st.csv_digest.add(row);
     checks.at_record(s, ratio, std::cerr);

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "../../support/systems.hpp"
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/bonds/failure.hpp"
 #include "demcp/core/lanes.hpp"
 
@@ -46,7 +46,7 @@ TEST(BondLoop, EveryLaneGetsTheScalarBondLaw) {
     s.elements.omega[e] = random_vec(0.1);
   }
   const Bonds before = B;
-  cpu::evaluate_bonds(s);
+  backend::evaluate_bonds(s);
 
   std::size_t failing[3] = {0, 0, 0};
   for (std::uint32_t b = 0; b < B.size(); ++b) {

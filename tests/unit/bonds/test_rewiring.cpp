@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "../../support/systems.hpp"
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/bonds/rewiring.hpp"
 #include "demcp/crystal/orientation.hpp"
@@ -90,7 +90,7 @@ TEST(Rewiring, BondsExactlyThePairsWithinTheGapThatHaveNoBond) {
 TEST(Rewiring, NewBondHasTheDirectionLawStiffnessAndNoForce) {
   Scene sc = scene();
   System& s = sc.s;
-  cpu::collect_rewiring_pairs(s);
+  backend::collect_rewiring_pairs(s);
   ASSERT_EQ(s.rewiring.new_pairs.size(), 2u);
   ASSERT_EQ(create_rewired_bonds(s), 2u);
   const double kn0 = 1.0 / (2 * R);

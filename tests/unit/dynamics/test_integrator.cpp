@@ -5,7 +5,7 @@
 #include <random>
 
 #include "../../support/systems.hpp"
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/dynamics/step.hpp"
 
 using namespace demcp;
@@ -58,7 +58,7 @@ double max_displacement(const System& s) {
   return u;
 }
 
-double oscillator_energy(const System& s) { return cpu::kinetic_energy(s) - 0.5 * s.elements.omega[1].squaredNorm() / s.elements.inv_inertia[1] + cpu::bond_energy(s); }
+double oscillator_energy(const System& s) { return backend::kinetic_energy(s) - 0.5 * s.elements.omega[1].squaredNorm() / s.elements.inv_inertia[1] + backend::bond_energy(s); }
 }  // namespace
 
 TEST(Integrator, T14_LocalDampingEnergyLossPerPeriod) {
@@ -120,12 +120,12 @@ TEST(Integrator, EnergyConservedToSecondOrderWithoutDamping) {
     for (auto& w : s.elements.omega) w = Vec3(g(rng), g(rng), g(rng)) * 3;
     s.dt = fraction * critical_timestep(s);
     evaluate_forces(s, false);
-    const double e0 = cpu::kinetic_energy(s) + cpu::bond_energy(s);
+    const double e0 = backend::kinetic_energy(s) + backend::bond_energy(s);
     double worst = 0;
     const double duration = 200 * critical_timestep(s);
     while (s.time < duration) {
       step(s, false);
-      worst = std::max(worst, std::abs(cpu::kinetic_energy(s) + cpu::bond_energy(s) - e0) / e0);
+      worst = std::max(worst, std::abs(backend::kinetic_energy(s) + backend::bond_energy(s) - e0) / e0);
     }
     return worst;
   };

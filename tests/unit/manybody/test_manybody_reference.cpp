@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "../../support/systems.hpp"
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/bonds/events.hpp"
 #include "demcp/bonds/failure.hpp"
 #include "demcp/bonds/rewiring.hpp"
@@ -31,7 +31,7 @@ System lattice() {
   s.model.manybody.dC44 = 1.0;
   s.model.bond.reform = true;
   s.model.bond.reform_limit = 10.0;  // every failure re-forms
-  cpu::refresh_manybody(s);
+  backend::refresh_manybody(s);
   return s;
 }
 
@@ -50,9 +50,9 @@ Mat3 stretch() {
 
 // Largest pair force of the term over the bonds, after evaluating it at the current positions.
 double largest_term_force(System& s) {
-  cpu::evaluate_manybody(s);
+  backend::evaluate_manybody(s);
   double largest = 0;
-  for (std::uint32_t b = 0; b < s.bonds.size(); ++b) largest = std::max(largest, cpu::manybody_pair_force(s, b).norm());
+  for (std::uint32_t b = 0; b < s.bonds.size(); ++b) largest = std::max(largest, backend::manybody_pair_force(s, b).norm());
   return largest;
 }
 
@@ -76,12 +76,12 @@ TEST(ManyBodyReference, EveryBondReformedUnderHomogeneousDeformationCarriesNoTer
   deform(s, rotation() * stretch(), Vec3(0.1, -0.2, 0.3));
   const double strained = largest_term_force(s);
   ASSERT_GT(strained, 1e-3);  // ΔC ~ 1 Pa on strains of 1e-2 and unit lengths
-  const double energy = cpu::manybody_energy(s);
+  const double energy = backend::manybody_energy(s);
   reform(s, all_bonds(s));
   ASSERT_EQ(s.counters.reformed, s.bonds.size());
   // Round-off of E = ½(RᵀR − I) ~ 1e-16 against strains of 1e-2.
   EXPECT_LT(largest_term_force(s), 1e-12 * strained);
-  EXPECT_LT(cpu::manybody_energy(s), 1e-20 * energy);
+  EXPECT_LT(backend::manybody_energy(s), 1e-20 * energy);
 }
 
 TEST(ManyBodyReference, RewiredBondCarriesNoTermForceWhereItsNeighbourhoodIsRelaxed) {
@@ -137,7 +137,7 @@ TEST(ManyBodyReference, AReformedBondOfAnIllConditionedNeighbourhoodKeepsItsRefe
     s.model.manybody.K_v = 1.0;
     s.model.bond.reform = true;
     s.model.bond.reform_limit = 10.0;
-    cpu::refresh_manybody(s);
+    backend::refresh_manybody(s);
     const Vec3 assembled = s.bonds.ref_branch[0];
     deform(s, rotation() * stretch());
     largest_term_force(s);
