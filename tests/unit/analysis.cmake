@@ -8,3 +8,4 @@ demcp_add_test(test_localisation SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test
   LIBS demcp_analysis)
 demcp_add_test(test_curve_metrics_run SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_curve_metrics_run.cpp
   LIBS demcp_simulation)
+demcp_add_test(test_nelder_mead SOURCES ${CMAKE_CURRENT_LIST_DIR}/analysis/test_nelder_mead.cpp LIBS demcp_deps)

@@ -1,3 +1,5 @@
 demcp_add_component(simulation SOURCES assembly.cpp calibration.cpp manybody_fit.cpp fields.cpp frame_fields.cpp frames.cpp tensile_run.cpp resources.cpp run_checks.cpp run_limits.cpp run_resume.cpp bench.cpp
   DEPENDS demcp_util demcp_loading demcp_config demcp_crystal demcp_io demcp_analysis)
 target_compile_definitions(demcp_simulation PRIVATE DEMCP_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+# The calibration by concern (calibration.cpp: the reference materials).
+target_sources(demcp_simulation PRIVATE elastic_report.cpp pair_family.cpp pair_fit.cpp domain_map.cpp)
