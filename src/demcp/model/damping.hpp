@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// PFC local damping (MODEL.md §6), one degree of freedom at a time: the law the step applies before its second half kick.
+// PFC local damping (MODEL.md §6), one degree of freedom at a time: the law the step applies to
+// the resultants before its second half kick.
 #pragma once
 #include <cmath>
 

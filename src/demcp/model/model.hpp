@@ -35,8 +35,9 @@ struct BondModel {
   bool reform = default_bool("bonds.reform");
   double reform_limit = default_real("bonds.reform_limit");    // δ_max as a fraction of the pair's mean radius
   double gap_tolerance = default_real("bonds.gap_tolerance");  // bonding gap as a fraction of the pair's mean radius
-  bool rewiring = default_bool("bonds.rewiring");  // bond pairs that come within the gap during deformation (MODEL.md §5)
-  int rewiring_interval = static_cast<int>(default_int("bonds.rewiring_interval"));  // steps between rewiring searches
+  // Bond pairs that come within the gap during deformation (MODEL.md §5), every rewiring_interval steps.
+  bool rewiring = default_bool("bonds.rewiring");
+  int rewiring_interval = static_cast<int>(default_int("bonds.rewiring_interval"));
 };
 
 enum class HardeningScheme : std::uint8_t { none, self, neighbour, next_nearest, exponential };
@@ -51,7 +52,8 @@ struct HardeningModel {
   double alpha = default_real("hardening.alpha");
   double h0 = default_real("hardening.h0");
   double cutoff = default_real("hardening.cutoff");
-  double saturation_strength = default_real("hardening.saturation_strength");  // τ_sat (Pa); 0: none (bonds/failure.hpp hardened_strength)
+  // τ_sat (Pa); 0: none (bonds/failure.hpp hardened_strength).
+  double saturation_strength = default_real("hardening.saturation_strength");
 };
 
 struct DampingModel {
@@ -61,7 +63,8 @@ struct DampingModel {
 
 struct ContactModel {
   bool enabled = default_bool("contact.enabled");
-  double modulus = default_real("contact.modulus");  // compression-only contact stiffness k = modulus π R̄² / (Ri + Rj)
+  // Compression-only contact stiffness k = modulus π R̄² / (Ri + Rj).
+  double modulus = default_real("contact.modulus");
 };
 
 enum class ManyBodyType : std::uint8_t { none, volumetric, local_strain };
@@ -104,8 +107,9 @@ struct Model {
   DampingModel damping;
   ContactModel contact;
   ManyBodyModel manybody;
-  DirectionLaw normal_law = direction_law_from_config(table_defaults(), "anisotropy.normal");  // direction factor of k̄n in the crystal frame (MODEL.md §4)
-  DirectionLaw shear_law = direction_law_from_config(table_defaults(), "anisotropy.shear");    // direction factor of k̄s
+  // Direction factors of k̄n and k̄s in the crystal frame (MODEL.md §4).
+  DirectionLaw normal_law = direction_law_from_config(table_defaults(), "anisotropy.normal");
+  DirectionLaw shear_law = direction_law_from_config(table_defaults(), "anisotropy.shear");
   std::vector<Mat3> grain_g;  // per grain: sample -> crystal rotation g (set at assembly)
   BoundaryBonds boundary_bonds = boundary_bonds_rule(default_string("grains.boundary_bonds"));
   double density = default_real("material.density");

@@ -122,5 +122,4 @@ void require_valid_target(const CubicTarget& t) {
                               "and |C12| <= 10000 GPa");
 }
 
-
 }  // namespace demcp

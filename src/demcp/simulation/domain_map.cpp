@@ -12,6 +12,10 @@
 
 namespace demcp {
 
+using calibration_detail::affine_parts;
+using calibration_detail::AffineParts;
+using calibration_detail::axes_name;
+
 DomainMap domain_map(const Config& base, const DomainOptions& options) {
   const Config c = fit_cell_config(base);
   const double safety = c.get_real("dynamics.safety_factor");
@@ -26,7 +30,7 @@ DomainMap domain_map(const Config& base, const DomainOptions& options) {
   };
   for (AxisSet axes : {AxisSet::u100, AxisSet::u111})
     for (double aspect : options.aspects) {
-      const calibration_detail::AffineParts parts = calibration_detail::affine_parts(fabric, axes, aspect);
+      const AffineParts parts = affine_parts(fabric, axes, aspect);
       for (double ratio : options.stiffness_ratios) add(axes, aspect, ratio, false, parts.at(modulus, ratio));
     }
   for (const DomainSample& d : options.probes) {
@@ -44,11 +48,10 @@ void write_domain_csv(const DomainMap& map, const std::filesystem::path& path) {
   for (const DomainPoint& p : map.points) {
     const AxisSet shear = p.axes == AxisSet::u100 ? AxisSet::u111 : AxisSet::u100;
     text += fmt::format("{},{},{:.17g},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
-                        calibration_detail::axes_name(p.axes), calibration_detail::axes_name(shear), p.aspect, p.stiffness_ratio, p.probe ? "probe" : "affine",
+                        axes_name(p.axes), axes_name(shear), p.aspect, p.stiffness_ratio, p.probe ? "probe" : "affine",
                         p.C11, p.C12, p.C44, p.C12 / p.C11, p.C44 / p.C11, 2 * p.C44 / (p.C11 - p.C12), p.residual);
   }
   write_file_atomically(path, text);
 }
-
 
 }  // namespace demcp

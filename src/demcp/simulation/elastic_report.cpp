@@ -192,5 +192,4 @@ Mat6 bond_network_affine_stiffness(const System& s) {
   return affine_stiffness(n, kn, ks, w);
 }
 
-
 }  // namespace demcp

@@ -87,7 +87,8 @@ Mat6 affine_pair_stiffness(const BondFabric& fabric, const PairModel& p) {
   return affine_stiffness(fabric.n, kn, ks, fabric.weight);
 }
 
-calibration_detail::AffineParts calibration_detail::affine_parts(const BondFabric& fabric, AxisSet axes, double aspect) {
+calibration_detail::AffineParts calibration_detail::affine_parts(const BondFabric& fabric, AxisSet axes,
+                                                                 double aspect) {
   const PairModel p = pair_family(axes, aspect, 1.0, 1.0);
   const DirectionLaw normal = make_spheroid_law(p.normal), shear = make_spheroid_law(p.shear);
   const std::size_t n = fabric.n.size();
@@ -98,6 +99,5 @@ calibration_detail::AffineParts calibration_detail::affine_parts(const BondFabri
   }
   return {affine_stiffness(fabric.n, kn, zero, fabric.weight), affine_stiffness(fabric.n, zero, ks, fabric.weight)};
 }
-
 
 }  // namespace demcp

@@ -144,8 +144,8 @@ std::string unreachable_reason(const CubicTarget& t, const CubicTarget& a, const
   if (cauchy_short)
     why.push_back(fmt::format(
         "positive Cauchy pressure C12 - C44 = {:+.1f} GPa (C12/C44 = {:.2f}): pairwise bonds give C12 <= C44 in "
-        "the affine limit (THEORY.md §1.4) and the relaxation of this random packing reaches only C12/C44 = {:.2f} "
-        "at the nearest point; a many-body term is needed (--model manybody)",
+        "the affine limit (their shear springs only lower C12 - C44) and the relaxation of this random packing "
+        "reaches only C12/C44 = {:.2f} at the nearest point; a many-body term is needed (--model manybody)",
         (t.C12 - t.C44) * 1e-9, cauchy_t, cauchy_a));
   if (zener_off)
     why.push_back(fmt::format("Zener ratio {:.2f} is outside what this pair model reaches on this packing (nearest "
@@ -181,7 +181,7 @@ FitResult fit_pair_model(const CubicTarget& target, const Config& base, const Fi
   const ProbeSettings settings = probe_settings(c);
   const Assembly assembly = build_assembly(c);
   const BondFabric fabric = crystal_bond_fabric(assembly.system);
-  // Prolate lobes along <111> give Z > 1, along <100> Z < 1 (PAPER_NOTES.md §2.4).
+  // Prolate lobes along <111> give Z > 1, along <100> Z < 1 (the family's affine stiffness, affine_pair_stiffness).
   const double zener = 2 * target.C44 / (target.C11 - target.C12);
   const AxisSet axes = zener >= 1.0 ? AxisSet::u111 : AxisSet::u100;
 
@@ -269,6 +269,5 @@ std::string fit_json(const FitResult& r) {
   };
   return json_text(j);
 }
-
 
 }  // namespace demcp
