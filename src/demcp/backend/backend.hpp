@@ -3,7 +3,7 @@
 // solver (loading/linear_response.cpp), the probes and the tensile rig run, and the thread policy
 // (threads.hpp). This is the list a second back-end implements; the physics it calls are the pure
 // evaluators of bonds/, manybody/ and model/. The CPU back-end implements it with OpenMP (cpu.cpp,
-// manybody_stage.cpp, contact_stage.cpp, parallel.hpp; its own helpers in backend::cpu, cpu.hpp):
+// manybody_stage.cpp, contact_stage.cpp, parallel.hpp; its own helpers in backend::cpu, gather.hpp):
 // small systems run serially (the `if` clauses), as a parallel region costs more than a tiny loop;
 // each loop writes to arrays indexed by its own loop variable, so 1 or N threads give the same bits:
 // bonds are evaluated into bond-indexed outputs, then each element gathers its own.

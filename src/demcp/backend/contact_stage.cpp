@@ -4,7 +4,6 @@
 #include <algorithm>
 
 #include "demcp/backend/backend.hpp"
-#include "demcp/backend/cpu.hpp"
 #include "demcp/backend/gather.hpp"
 #include "demcp/bonds/contact.hpp"
 #include "demcp/bonds/network.hpp"

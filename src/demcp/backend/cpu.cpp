@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "demcp/backend/backend.hpp"
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/gather.hpp"
 
 #include <algorithm>
 

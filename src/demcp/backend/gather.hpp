@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
-// The fixed-order per-element sum that the force stages share (bond-indexed outputs, no scatter).
+// The fixed-order per-element sums of the CPU back-end's force stages (bond-indexed outputs, no
+// scatter); backend.hpp lists what the rest of the code calls.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 
 #include "demcp/core/bonds.hpp"
 #include "demcp/core/elements.hpp"
+#include "demcp/model/system.hpp"
 
 namespace demcp::backend::cpu {
 
@@ -22,5 +24,10 @@ void add_gathered_forces(Elements& e, const BondAdjacency& adj, ForceOf&& force_
     e.force[el] += f;
   }
 }
+
+// Adds the many-body term's forces to each element's resultant (called by gather_forces).
+void gather_manybody_forces(System& s);
+// Adds the contact forces to each element's resultant (called by gather_forces).
+void gather_contact_forces(System& s);
 
 }  // namespace demcp::backend::cpu

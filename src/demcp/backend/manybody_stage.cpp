@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "demcp/backend/backend.hpp"
-#include "demcp/backend/cpu.hpp"
 #include "demcp/backend/gather.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/crystal/orientation.hpp"

@@ -15,10 +15,10 @@
 namespace demcp {
 
 void accumulate_forces(System& s) {
-  backend::evaluate_bonds(s);      // bond springs and failure criteria, per bond
-  backend::evaluate_manybody(s);   // local-strain term: per element, its forces on its neighbours
+  backend::evaluate_bonds(s);     // bond springs and failure criteria, per bond
+  backend::evaluate_manybody(s);  // local-strain term: per element, its forces on its neighbours
   if (s.model.contact.enabled) backend::evaluate_contacts(s);  // compression-only contact of unbonded pairs
-  backend::gather_forces(s);       // resultant force and moment per element (bonds, term, contacts)
+  backend::gather_forces(s);      // resultant force and moment per element (bonds, term, contacts)
 }
 
 void evaluate_forces(System& s, bool measure) {
@@ -28,12 +28,12 @@ void evaluate_forces(System& s, bool measure) {
 }
 
 void step(System& s, bool measure) {
-  backend::half_kick_and_drift(s);   // 1. v(t) -> v(t + dt/2); 2. x(t) -> x(t + dt), grips at their prescribed velocity
-  accumulate_forces(s);          // 3-4. forces at t + dt
+  backend::half_kick_and_drift(s);  // 1. v(t) -> v(t + dt/2); 2. x(t) -> x(t + dt), grips at their prescribed velocity
+  accumulate_forces(s);             // 3-4. forces at t + dt
   if (measure) backend::measure_balance(s);  // grip reactions, unbalanced-force ratio (undamped resultants)
-  backend::damp_and_half_kick(s);    // 5. local damping (with v(t + dt/2)); 6. v(t + dt/2) -> v(t + dt)
-  backend::collect_bond_events(s);   // 7. bonds over their strength, in id order
-  apply_bond_events(s);          // 8. break, reform or fail for good; harden
+  backend::damp_and_half_kick(s);   // 5. local damping (with v(t + dt/2)); 6. v(t + dt/2) -> v(t + dt)
+  backend::collect_bond_events(s);  // 7. bonds over their strength, in id order
+  apply_bond_events(s);             // 8. break, reform or fail for good; harden
   if (s.model.bond.rewiring && (s.step + 1) % static_cast<std::uint64_t>(s.model.bond.rewiring_interval) == 0) {
     backend::collect_rewiring_pairs(s);  // 9. unbonded pairs within the bonding gap, every rewiring_interval steps
     const auto first_new = static_cast<std::uint32_t>(s.bonds.size());

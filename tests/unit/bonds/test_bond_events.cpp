@@ -41,7 +41,7 @@ TEST(BondEvents, ReformsBelowDeltaMaxAndFailsForGoodBeyond) {
     s.elements.x[1].x() += opening;
     evaluate_forces(s, false);
     ASSERT_EQ(s.bonds.failing[0], static_cast<std::uint8_t>(FailureMode::tension));
-    s.events = {0};
+    s.bond_events.flagged = {0};
     apply_bond_events(s);
     EXPECT_EQ(s.bonds.state[0], BondState::intact);
     EXPECT_EQ(s.bonds.times_reformed[0], 1);
@@ -58,7 +58,7 @@ TEST(BondEvents, ReformsBelowDeltaMaxAndFailsForGoodBeyond) {
     s.bonds.tensile_strength[0] = 0.5 * s.bonds.kn[0] * big;
     s.elements.x[1].x() += big;
     evaluate_forces(s, false);
-    s.events = {0};
+    s.bond_events.flagged = {0};
     apply_bond_events(s);
     EXPECT_EQ(s.bonds.state[0], BondState::failed);
     EXPECT_EQ(s.counters.failed_permanently, 1u);
@@ -89,7 +89,7 @@ void fail_in_shear(System& s) {
   s.bonds.shear_strength[0] = 0;
   evaluate_forces(s, false);
   ASSERT_EQ(s.bonds.failing[0], static_cast<std::uint8_t>(FailureMode::shear));
-  s.events = {0};
+  s.bond_events.flagged = {0};
   apply_bond_events(s);
 }
 
