@@ -1,7 +1,2 @@
-<<<<<<< HEAD
-demcp_add_component(analysis SOURCES local_strain.cpp curve_metrics.cpp integrity.cpp disjoint_sets.cpp
-  localisation.cpp unloading_modulus.cpp)
-=======
 demcp_add_component(analysis SOURCES local_strain.cpp curve_metrics.cpp integrity.cpp disjoint_sets.cpp texture.cpp
-  localisation.cpp)
->>>>>>> work/texture
+  localisation.cpp unloading_modulus.cpp)

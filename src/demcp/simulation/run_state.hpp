@@ -8,7 +8,7 @@
 #include <string>
 
 #include "demcp/config/config.hpp"
-#include "demcp/dynamics/system.hpp"
+#include "demcp/model/system.hpp"
 #include "demcp/io/checkpoint.hpp"
 #include "demcp/loading/tensile.hpp"
 #include "demcp/simulation/run_checks.hpp"

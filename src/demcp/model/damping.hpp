@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Velocity Verlet with PFC local damping (docs/model.md §6, docs/derivations.md §6),
-// one degree of freedom at a time.
+// PFC local damping (docs/model.md §6), one degree of freedom at a time: the law the step applies to
+// the resultants before its second half kick.
 #pragma once
 #include <cmath>
 
