@@ -28,6 +28,7 @@ if(DEMCP_OPENMP)
 endif()
 
 include(cmake/warnings.cmake)
+include(cmake/install.cmake)
 
 add_subdirectory(src)
 add_subdirectory(apps)

@@ -23,6 +23,7 @@
 #include "demcp/simulation/assembly.hpp"
 #include "demcp/simulation/resources.hpp"
 #include "demcp/util/error.hpp"
+#include "demcp/util/locations.hpp"
 
 namespace demcp {
 
@@ -120,11 +121,21 @@ ElasticReport measure_elastic(const System& reference, const ProbeSettings& sett
   return r;
 }
 
-ElasticReport elastic_report(const Config& config, bool with_stability) {
+ElasticReport elastic_report(const Config& config, bool with_stability,
+                             const std::function<void(const std::string& phase)>& on_phase) {
+  const auto phase = [&](const std::string& what) {
+    if (on_phase) on_phase(what);
+  };
   const Config c = probe_config(config);
+  phase("assembling the cell");
   const Assembly a = build_assembly(c);
+  phase(fmt::format("probing {} elements, {} bonds (6 strain components)", a.system.elements.size(),
+                    a.system.bonds.size()));
   ElasticReport r = measure_elastic(a.system, probe_settings(c));
-  if (with_stability) r.stability = check_stability(a.system);
+  if (with_stability) {
+    phase("checking stability");
+    r.stability = check_stability(a.system);
+  }
   return r;
 }
 
@@ -211,27 +222,8 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }
 }  // namespace
 
-std::filesystem::path data_directory() {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> candidates;
-  if (const char* env = std::getenv("DEMCP_DATA_DIR"); env != nullptr && *env != '\0') candidates.emplace_back(env);
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    candidates.push_back(exe.parent_path() / ".." / ".." / "data");
-    candidates.push_back(exe.parent_path() / ".." / "share" / "demcp");
-  }
-  std::string tried;
-  for (const fs::path& dir : candidates) {
-    if (fs::is_regular_file(dir / kMaterialFile, ec)) return fs::weakly_canonical(dir, ec);
-    tried += (tried.empty() ? "" : ", ") + dir.string();
-  }
-  throw InputError(fmt::format("{} not found; set DEMCP_DATA_DIR to the folder holding it (tried: {})",
-                               kMaterialFile, tried.empty() ? "nothing" : tried));
-}
-
 std::vector<MaterialEntry> material_table() {
-  const std::filesystem::path path = data_directory() / kMaterialFile;
+  const std::filesystem::path path = resource_dir(Resource::data) / kMaterialFile;
   std::ifstream in(path);
   if (!in) throw InputError(fmt::format("{}: cannot be read", path.string()));
   std::vector<MaterialEntry> table;
@@ -619,6 +611,7 @@ FitResult fit_pair_model(const CubicTarget& target, const Config& base, const Fi
       break;
     const double modulus = predicted.scale;
     const PairModel p = pair_family(axes, std::exp(x[0]), modulus, std::exp(x[1]));
+    if (options.on_probe) options.on_probe(probe + 1, options.probe_iterations + 1);
     const ElasticReport r = measure_elastic(apply_pair_model(assembly.system, p, safety), settings);
     const CubicTarget measured{r.crystal.C11, r.crystal.C12, r.crystal.C44};
     const CubicTarget affine{modulus * unit_affine.C11, modulus * unit_affine.C12, modulus * unit_affine.C44};
@@ -702,8 +695,11 @@ DomainMap domain_map(const Config& base, const DomainOptions& options) {
       const AffineParts parts = affine_parts(fabric, axes, aspect);
       for (double ratio : options.stiffness_ratios) add(axes, aspect, ratio, false, parts.at(modulus, ratio));
     }
-  for (const DomainSample& d : options.probes) {
+  const int probes = static_cast<int>(options.probes.size());
+  for (int k = 0; k < probes; ++k) {
+    const DomainSample& d = options.probes[k];
     const PairModel p = pair_family(d.axes, d.aspect, modulus, d.stiffness_ratio);
+    if (options.on_probe) options.on_probe(k + 1, probes);
     const ElasticReport r = measure_elastic(apply_pair_model(assembly.system, p, safety), probe_settings(c));
     add(d.axes, d.aspect, d.stiffness_ratio, true, rotate_voigt_stiffness(r.C_sample, g));
   }

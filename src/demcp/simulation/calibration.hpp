@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,7 +73,9 @@ inline constexpr double kProbeNonlinearity = 1e-3;
 
 // build_assembly(probe_config(config)) and measure_elastic with the elastic.* settings; with
 // check_stability, also the stability check of the cell at rest (`demcp elastic --check-stability`).
-ElasticReport elastic_report(const Config& config, bool check_stability = false);
+// on_phase is told what starts: the assembly, the probe, the stability check.
+ElasticReport elastic_report(const Config& config, bool check_stability = false,
+                             const std::function<void(const std::string& phase)>& on_phase = {});
 
 // Stable when all hold: C is positive definite (homogeneous strains, which the periodic cell's
 // Hessian does not contain), the Hessian has no negative eigenvalue (every other mode, when checked)
@@ -104,11 +107,8 @@ struct MaterialEntry {
 // Metals and alloys of the table: the fcc, bcc, B2 and γ/γ′ rows.
 bool is_metal(const MaterialEntry& m);
 
-// Folder holding cubic_elastic_constants.csv: $DEMCP_DATA_DIR, else <exe dir>/../../data, else
-// <exe dir>/../share/demcp (the first that holds the file). InputError if none does.
-std::filesystem::path data_directory();
-
-// Every row of data/cubic_elastic_constants.csv, in file order, constants converted from GPa to Pa.
+// Every row of data/cubic_elastic_constants.csv (found by resource_dir), in file order, constants
+// converted from GPa to Pa.
 std::vector<MaterialEntry> material_table();
 
 // The constants of one id of that table; an unknown id is an InputError listing the valid ids.
@@ -156,10 +156,14 @@ BondFabric crystal_bond_fabric(const System& s);
 // Affine C of the fabric under the pair model, crystal frame (Pa).
 Mat6 affine_pair_stiffness(const BondFabric& fabric, const PairModel& p);
 
+// Called as probe `probe` (1-based) of at most `probes` starts: the probes are a fit's or a map's long part.
+using ProbeProgress = std::function<void(int probe, int probes)>;
+
 struct FitOptions {
   int probe_iterations = 3;  // measured corrections after the affine first fit (at most 1 + this probes)
   double tolerance = 0.05;   // a target counts as reached when every relative error is within this
   double converged = 0.01;   // no further probes once every relative error is within this
+  ProbeProgress on_probe;    // told as each probe starts (the command line's progress line)
 };
 
 struct FitIteration {
@@ -203,7 +207,7 @@ FitResult fit_pair_model(const CubicTarget& target, const Config& base, const Fi
 // corrected mode by mode from the measured C (a secant on each mode's response to its ΔC, which
 // relaxation makes less than 1). The fitted crystal gets the stability check; an unstable or
 // unconverged fit is reported not reachable, with the reason. Sets bonds.modulus and manybody.*.
-inline constexpr FitOptions kManyBodyFitOptions{.probe_iterations = 4, .tolerance = 0.02, .converged = 0.01};
+inline const FitOptions kManyBodyFitOptions{.probe_iterations = 4, .tolerance = 0.02, .converged = 0.01, .on_probe = {}};
 FitResult fit_manybody_model(const CubicTarget& target, const Config& base,
                              const FitOptions& options = kManyBodyFitOptions);
 
@@ -248,6 +252,7 @@ struct DomainOptions {
   // Points re-measured with the probe.
   std::vector<DomainSample> probes{{AxisSet::u100, 2.0, 2.5}, {AxisSet::u100, 8.0, 2.5}, {AxisSet::u100, 4.0, 100.0},
                                    {AxisSet::u111, 2.0, 2.5}, {AxisSet::u111, 8.0, 2.5}, {AxisSet::u111, 4.0, 100.0}};
+  ProbeProgress on_probe;  // told as each probe starts
 };
 
 // Sweeps pair_family over both axis sets x aspects x stiffness ratios with the affine estimate over the

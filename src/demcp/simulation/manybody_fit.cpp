@@ -101,6 +101,7 @@ FitResult fit_manybody_model(const CubicTarget& target, const ManyBodyFitCell& c
   double best = INFINITY;
   for (int probe = 0; probe <= options.probe_iterations; ++probe) {
     const ManyBodyModel term = local_strain_term(delta);
+    if (options.on_probe) options.on_probe(probe + 1, options.probe_iterations + 1);
     const ElasticReport r = measure_elastic(with_term(term), settings);
     const CubicTarget measured{r.crystal.C11, r.crystal.C12, r.crystal.C44};
     result.iterations.push_back({pair_part, {}, measured, constants(delta)});

@@ -31,7 +31,7 @@
 #include "demcp/simulation/run_resume.hpp"
 #include "demcp/util/error.hpp"
 #include "demcp/util/output_files.hpp"
-#include "demcp/util/process.hpp"
+#include "demcp/util/locations.hpp"
 
 namespace demcp {
 
@@ -58,11 +58,6 @@ void check_finite(const System& s) {
       throw NumericalError("numerical failure at step " + std::to_string(s.step) + ": element " +
                            std::to_string(k) + " has a non-finite position or velocity (time step too large? "
                            "see dynamics.safety_factor)");
-}
-
-fs::path scripts_dir() {
-  if (const char* env = std::getenv("DEMCP_SCRIPTS_DIR")) return env;
-  return fs::path(DEMCP_SCRIPTS_DIR);
 }
 
 double grip_hold_length(const Config& c, const SpecimenGeometry& g, double r_max) {
@@ -509,13 +504,11 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   if (config.get_bool("output.plot")) {
     // Absolute paths, so that no argument is taken for an option of the script.
     const fs::path dir = fs::absolute(opt.out_dir);
-    std::vector<std::string> argv = {"/usr/bin/python3",
-                                     fs::absolute(scripts_dir() / "plot_stress_strain.py").string(), dir.string(),
-                                     "-o", (dir / "stress_strain.png").string()};
+    std::vector<std::string> args = {dir.string(), "-o", (dir / "stress_strain.png").string()};
     const std::string ref = resolve_path(config, "output.reference_curve");
-    if (!ref.empty()) argv.insert(argv.end(), {"--reference", fs::absolute(ref).string()});
-    if (run_program(argv, true) != 0 && !opt.quiet)
-      log << "  note: stress_strain.png not written (needs /usr/bin/python3 with matplotlib)\n";
+    if (!ref.empty()) args.insert(args.end(), {"--reference", fs::absolute(ref).string()});
+    if (const std::string why = run_plot_script("plot_stress_strain.py", args, true); !why.empty() && !opt.quiet)
+      log << "  note: stress_strain.png not written: " << why << "\n";
   }
   if (!opt.quiet) {
     log << "  done: " << s.step << " steps in " << wall << " s, "
