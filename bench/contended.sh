@@ -27,6 +27,7 @@ while getopts "r:n:s:c:" opt; do
 done
 shift $((OPTIND - 1))
 cd "$(dirname "$0")/.."
+source scripts/python.sh
 binaries=("$@")
 [[ ${#binaries[@]} -gt 0 ]] || binaries=(build/apps/demcp)
 unset OMP_NUM_THREADS OMP_WAIT_POLICY GOMP_SPINCOUNT OMP_DYNAMIC OMP_PROC_BIND KMP_BLOCKTIME
@@ -53,7 +54,7 @@ timed() {
     rm -rf "$runs/run"
     "$bin" run "$config" --max-steps "$steps" --quiet --set output.vtk=false --set output.plot=false \
       --out "$runs/run" "${args[@]}" >/dev/null
-    /usr/bin/python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); print(json.dumps({"elements": d["n_elements"],
+    "$python" -c 'import json, sys; d = json.load(open(sys.argv[1])); print(json.dumps({"elements": d["n_elements"],
       "bonds": d["n_bonds"], "steps": d["steps"], "threads": d["threads"], "wall_s": d["loop_wall_s"]}))' "$runs/run/summary.json"
   fi
 }
@@ -76,7 +77,7 @@ for round in $(seq "$reps"); do
   done
 done
 
-/usr/bin/python3 - "$out" <<'PY'
+"$python" - "$out" <<'PY'
 import json, statistics, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
 first = rows[0]["run"]

@@ -4,6 +4,7 @@
 # Usage: bench/scaling.sh [BUILD_DIR] [REPS]   (run it on an otherwise idle machine)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/python.sh
 demcp="${1:-build}/apps/demcp"
 reps="${2:-3}"
 out=$(mktemp)
@@ -16,7 +17,7 @@ for n in 10000 100000 1000000; do
     done
   done
 done
-/usr/bin/python3 - "$out" <<'PY'
+"$python" - "$out" <<'PY'
 import json, statistics, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
 print("| elements | bonds | set-up (s) | 1 thread (M ps/s) | 2 threads (M ps/s) | speed-up | bytes/element |")

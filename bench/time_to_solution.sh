@@ -8,6 +8,7 @@
 # Usage: bench/time_to_solution.sh [OUT_DIR [--set KEY=VALUE ...]]   (DEMCP=path/to/demcp to choose the binary)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/python.sh
 out=${1:-results/time_to_solution}
 shift || true
 demcp=${DEMCP:-build/apps/demcp}
@@ -17,12 +18,12 @@ start=$SECONDS
 "$demcp" run "$config" --quiet --out "$out/rate_1" "$@"
 echo "rate_1: $((SECONDS - start)) s from the command to its results, set-up included"
 velocity=$(sed -n 's/^ *velocity: *//p' "$out/rate_1/config.yaml" | head -n 1)
-half=$(/usr/bin/python3 -c "print($velocity / 2)")
+half=$("$python" -c "print($velocity / 2)")
 start=$SECONDS
 "$demcp" run "$config" --quiet --out "$out/rate_half" --set loading.velocity="$half" "$@"
 echo "rate_half: $((SECONDS - start)) s from the command to its results, set-up included"
 
-/usr/bin/python3 - "$out" <<'PY'
+"$python" - "$out" <<'PY'
 import json, os, sys
 sys.path.insert(0, "scripts")
 from calibrate_curve import read_curve, mean_stress_near, REPORT_STRAINS

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Fit bond and hardening parameters of a demcp config to a target stress-strain curve.
 
 Each trial is one `demcp run BASE --set KEY=VALUE ...` (to 1.3 times the fitted strain in grip

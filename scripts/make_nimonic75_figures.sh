@@ -15,6 +15,7 @@
 # specimen is small enough to run serially).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/scripts/python.sh"
 results="${1:-results/nimonic75}"
 images="${2:-$root/docs/images}"
 demcp="${DEMCP:-$root/build/apps/demcp}"
@@ -38,7 +39,7 @@ run twice_the_rate --set loading.max_strain=0.102 --set loading.velocity=0.125
 run half_the_rate --set loading.max_strain=0.102 --set loading.velocity=0.03125
 run to_fracture --set loading.velocity=0.125
 
-plot=(/usr/bin/python3 "$root/scripts/plot_stress_strain.py" --reference "$root/data/nimonic75_600C_estimate.csv"
+plot=("$python" "$root/scripts/plot_stress_strain.py" --reference "$root/data/nimonic75_600C_estimate.csv"
       --reference-label "Nimonic 75, 600 C")
 "${plot[@]}" "$results/twice_the_rate" "$results/shipped_rate" "$results/half_the_rate" \
   --label "0.125 m/s" --label "0.0625 m/s (shipped)" --label "0.03125 m/s" --no-grip --xmax 0.105 \

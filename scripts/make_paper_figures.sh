@@ -16,6 +16,7 @@
 # VTU frames (every 1000 steps); the others need only their curves.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/scripts/python.sh"
 results="${1:-results/paper}"
 images="${2:-$root/docs/images}"
 demcp="${DEMCP:-$root/build/apps/demcp}"
@@ -43,4 +44,4 @@ for scheme in self neighbour exponential; do
   run "hardening_$scheme" --set output.vtk=false
 done
 
-/usr/bin/python3 "$root/scripts/plot_paper_figures.py" "$results" --out "$images"
+"$python" "$root/scripts/plot_paper_figures.py" "$results" --out "$images"

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """Cross-section map of one element field of a demcp VTU frame (paper Figs. 6b, 6c).
 
@@ -7,7 +7,7 @@ by the field (scalar fields; a vector or tensor field is shown by its magnitude)
 z, so --axis x or y cuts along it and --axis z across it. The colour scale stops at the 99th
 percentile so that a few broken-off elements do not wash out the map (--vmax overrides).
 
-    /usr/bin/python3 scripts/plot_cross_section.py FRAME.vtu [--field d2min] [--axis x]
+    python3 scripts/plot_cross_section.py FRAME.vtu [--field d2min] [--axis x]
         [--thickness METRES] [--vmax V] [--log] [--title TEXT] [--out PNG]
 
 Fields: those of the frame (d2min, d2min_affine, shear_strain, volumetric_strain, coordination, ...;

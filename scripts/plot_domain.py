@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """Draw the reachable elastic domain of the pair-bond model (DIR/domain.csv from `demcp map`).
 
@@ -8,7 +8,7 @@ for the probe-measured points; the reference materials of data/cubic_elastic_con
 the Zener = 1 line C44/C11 = (1 - C12/C11)/2 and the Cauchy line C12 = C44 (pair bonds lie on or
 above it in the affine limit, THEORY.md §1.4).
 
-    /usr/bin/python3 scripts/plot_domain.py DIR [--materials FILE.csv] [-o DIR/domain.png]
+    python3 scripts/plot_domain.py DIR [--materials FILE.csv] [-o DIR/domain.png]
 
 Exit code 2 (with a message) if a CSV is missing or lacks a needed column.
 """

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """The paper's figures from demcp runs (scripts/make_paper_figures.sh runs them and calls this).
 
@@ -11,7 +11,7 @@ hardening_self, hardening_neighbour, hardening_exponential. Writes into --out:
   paper_cross_sections_case3.png   (paper Figs. 6b, 6c)
 and prints one line per run: strain at fracture, ultimate stress, bonds broken in tension and shear.
 
-    /usr/bin/python3 scripts/plot_paper_figures.py RESULTS [--out DIR] [--caption TEXT]
+    python3 scripts/plot_paper_figures.py RESULTS [--out DIR] [--caption TEXT]
 
 Exit code 2 (with a message) for a missing run, CSV, summary or frame.
 """

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """Plot the stress-strain curve of one or more demcp runs (DIR/stress_strain.csv).
 
@@ -8,7 +8,7 @@ is drawn with its band shaded. The Nimonic 75 600 C curve in shared/reference is
 ESTIMATE, not measured data: a reference file whose comments say "estimate" gets that word added to
 its label unless --reference-label already has it.
 
-    /usr/bin/python3 scripts/plot_stress_strain.py RUN_DIR [RUN_DIR ...] [--label NAME ...]
+    python3 scripts/plot_stress_strain.py RUN_DIR [RUN_DIR ...] [--label NAME ...]
         [--reference FILE.csv] [--reference-label TEXT] [--xmax STRAIN] [--no-grip] [-o out.png]
 
 Exit code 2 (with a message) if a CSV is missing or lacks a needed column.

@@ -16,12 +16,15 @@
 #include "demcp/core/math.hpp"
 #include "demcp/io/vtu_reader.hpp"
 #include "demcp/io/vtu_writer.hpp"
+#include "demcp/util/locations.hpp"
 
 namespace fs = std::filesystem;
 using demcp::Mat3;
 using demcp::Vec3;
 using demcp::test::Result;
 using demcp::test::run_demcp;
+using demcp::python_interpreter;
+using demcp::python_plot_problem;
 using demcp::test::run_shell;
 
 using demcp::test::source_dir;
@@ -234,8 +237,8 @@ TEST_F(SmallRun, PlottingScriptsWritePngs) {
   fs::create_directories(results);
   for (const char* name : {"case1", "case2", "case3", "hardening_self", "hardening_neighbour", "hardening_exponential"})
     fs::copy(dir_ / "run", results / name, fs::copy_options::recursive);
-  const std::string py = "/usr/bin/python3 " + (source_dir() / "scripts").string();
-  if (run_shell("/usr/bin/python3 -c 'import matplotlib, numpy'").code != 0) GTEST_SKIP() << "no matplotlib/numpy";
+  const std::string py = python_interpreter() + " " + (source_dir() / "scripts").string();
+  if (const std::string problem = python_plot_problem(python_interpreter()); !problem.empty()) GTEST_SKIP() << problem;
   for (const std::string f : {"d2min", "shear_strain"}) {
     const fs::path png = figures / (f + ".png");
     const Result r = run_shell(py + "/plot_cross_section.py " + last_frame().string() + " --field " + f + " --axis x --out " +

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../support/spawn.hpp"
+#include "demcp/util/locations.hpp"
 
 namespace fs = std::filesystem;
 using demcp::test::Result;
@@ -54,7 +55,7 @@ std::string yaml_quoted(const std::string& s) {
   return q + "\"";
 }
 
-bool have_matplotlib() { return run_argv({"/usr/bin/python3", "-c", "import matplotlib"}).code == 0; }
+bool have_matplotlib() { return demcp::python_plot_problem(demcp::python_interpreter()).empty(); }
 
 
 const std::vector<std::string> tiny_run = {"--quiet", "--max-steps", "2"};

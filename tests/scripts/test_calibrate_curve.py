@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """scripts/calibrate_curve.py on a tiny cylinder: the reported best is the least objective of its
 trials, the reported errors are those of the stress the best run reaches, the quasi-static check runs
 at half the velocity, and bad input is refused."""

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "demcp/util/locations.hpp"
 #include "io_test_util.hpp"
 
 namespace demcp {
@@ -36,7 +37,7 @@ int run(const std::string& cmd) {
 }
 
 int plot(const std::string& args, const std::filesystem::path& log) {
-  std::string cmd = "/usr/bin/python3 ";
+  std::string cmd = python_interpreter() + " ";
   cmd += quoted(script());
   cmd += ' ';
   cmd += args;
@@ -47,8 +48,7 @@ int plot(const std::string& args, const std::filesystem::path& log) {
 }
 
 void skip_without_matplotlib() {
-  if (run("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "/usr/bin/python3 has no matplotlib";
+  if (const std::string problem = python_plot_problem(python_interpreter()); !problem.empty()) GTEST_SKIP() << problem;
 }
 
 // A linear-elastic curve, stress = E * strain, with grip strain 20 % larger (compliant grips).

@@ -18,6 +18,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include "demcp/util/locations.hpp"
 #include "io_test_util.hpp"
 
 namespace demcp {
@@ -238,7 +239,7 @@ TEST(VtuWriter, LineToMissingPointThrowsAndWritesNothing) {
 
 // Python's own XML parser on the .pvd: the number of DataSet entries, or nullopt if it fails to parse.
 std::optional<int> python_count_datasets(const std::filesystem::path& pvd) {
-  const std::string cmd = "/usr/bin/python3 -c \"import sys, xml.etree.ElementTree as E; "
+  const std::string cmd = python_interpreter() + " -c \"import sys, xml.etree.ElementTree as E; "
                           "r = E.parse(sys.argv[1]).getroot(); assert r.tag == 'VTKFile'; "
                           "print(len(r.find('Collection').findall('DataSet')))\" '" +
                           pvd.string() + "' 2>/dev/null";
@@ -251,7 +252,7 @@ std::optional<int> python_count_datasets(const std::filesystem::path& pvd) {
   return std::stoi(buf);
 }
 
-bool have_python() { return std::filesystem::exists("/usr/bin/python3"); }
+bool have_python() { return !python_interpreter().empty(); }
 
 TEST(PvdSeries, StaysValidXmlAfterEveryAppend) {
   ScratchDir dir;
