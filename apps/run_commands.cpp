@@ -2,7 +2,6 @@
 // demcp run (a tensile test, or its resumption) and demcp bench (the standard throughput problem).
 #include <iostream>
 #include <memory>
-#include <optional>
 
 #include "commands.hpp"
 #include "demcp/simulation/bench.hpp"

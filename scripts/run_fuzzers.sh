@@ -20,7 +20,7 @@ build=$(realpath "$1")
 seconds=$(( $2 / 2 > 0 ? $2 / 2 : 1 ))
 seeds=$source_dir/tests/fuzz/corpus
 
-cmake --build "$build" -j1 --target fuzz_checkpoint fuzz_config fuzz_packing_file fuzz_vtu make_checkpoint_seed
+cmake --build "$build" -j"$(nproc)" --target fuzz_checkpoint fuzz_config fuzz_packing_file fuzz_vtu make_checkpoint_seed
 find_binary() { find "$build" -type f -name "$1" -perm -u+x | head -n 1; }
 
 work=$build/fuzz

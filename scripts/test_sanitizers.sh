@@ -21,7 +21,8 @@ skip=(-E '^Cli\.ManyBodyFit')
 for kind in "${kinds[@]}"; do
   case "$kind" in
     address)
-      cmake -S . -B build-asan "${common[@]}" -DDEMCP_SANITIZE=address,undefined
+      # Only the unit and cli tests are built: they are the ones run here.
+      cmake -S . -B build-asan "${common[@]}" -DDEMCP_SANITIZE=address,undefined "-DDEMCP_TEST_LABELS=unit;cli"
       cmake --build build-asan -j"$jobs"
       ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1 \
       UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \

@@ -40,7 +40,7 @@ Config periodic_config(double edge, const std::vector<std::string>& settings) {
 
 Mat6 crystal_frame(const Mat6& C_sample, const System& s) { return rotate_voigt_stiffness(C_sample, s.model.grain_g[0]); }
 
-// Ctest sets DEMCP_SOURCE_DIR; run by hand, data_directory() finds <build>/tests/../../data.
+// Ctest sets DEMCP_SOURCE_DIR; run by hand, resource_dir() finds the data in the source tree.
 void point_at_source_data() {
   const char* source = std::getenv("DEMCP_SOURCE_DIR");
   if (source != nullptr && std::getenv("DEMCP_DATA_DIR") == nullptr)
