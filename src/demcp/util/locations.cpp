@@ -55,17 +55,20 @@ std::string python_interpreter() {
 
 std::string python_plot_problem(const std::string& python) {
   if (python.empty()) return "no Python interpreter (none found at configure time; set DEMCP_PYTHON)";
-  // One interpreter start: the exit status has bit 0 set for a missing numpy, bit 1 for matplotlib.
-  const int status = run_program({python, "-c",
-                                  "import importlib.util as u, sys\n"
-                                  "sys.exit(sum(b for b, m in ((1, 'numpy'), (2, 'matplotlib')) if u.find_spec(m) is None))"},
-                                 true);
-  if (status == 0) return "";
-  if (status < 0 || status > 3)
+  // One interpreter start: exit status 10 plus bit 0 for a missing numpy and bit 1 for matplotlib, so
+  // that an interpreter failing in its own way (1, 2, a signal) is not taken for a missing module.
+  const int status =
+      run_program({python, "-c",
+                   "import importlib.util as u, sys\n"
+                   "sys.exit(10 + sum(b for b, m in ((1, 'numpy'), (2, 'matplotlib')) if u.find_spec(m) is None))"},
+                  true);
+  if (status == 10) return "";
+  if (status < 11 || status > 13)
     return "the Python interpreter " + python + " does not run (set DEMCP_PYTHON to one with numpy and matplotlib)";
-  const std::string missing = status == 1 ? "numpy" : status == 2 ? "matplotlib" : "numpy and matplotlib";
-  return "the Python interpreter " + python + " has no " + missing + " (install " + (status == 3 ? "them" : "it") +
-         " there, or set DEMCP_PYTHON to an interpreter that has numpy and matplotlib)";
+  const int missing = status - 10;
+  return "the Python interpreter " + python + " has no " +
+         (missing == 1 ? "numpy" : missing == 2 ? "matplotlib" : "numpy and matplotlib") + " (install " +
+         (missing == 3 ? "them" : "it") + " there, or set DEMCP_PYTHON to an interpreter that has numpy and matplotlib)";
 }
 
 std::string run_plot_script(const std::string& script, const std::vector<std::string>& args, bool quiet) {
