@@ -22,6 +22,9 @@ function(demcp_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   demcp_target_options(${name})
   target_compile_definitions(${name} PRIVATE DEMCP_TEST_BINARY="$<TARGET_FILE:demcp>")
+  if(T_LABEL STREQUAL "cli")
+    add_dependencies(${name} demcp)  # the cli tests run the binary
+  endif()
   # ctest -j runs one test per core: the minutes-long tests on several threads each would only
   # oversubscribe the cores (the thread-count checks among them set their threads themselves).
   set(threads "")
