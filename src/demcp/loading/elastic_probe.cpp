@@ -79,7 +79,7 @@ StiffnessMeasurement measure_stiffness(const System& reference, const ProbeSetti
   for (Vec3& v : rest.elements.v) v.setZero();
   const DofVector scale = jacobi_scale(rest);
   const double h = settings.strain;
-  const bool parallel_components = reference.elements.size() <= 4096;
+  [[maybe_unused]] const bool parallel_components = reference.elements.size() <= 4096;
 #pragma omp parallel for schedule(dynamic) if (parallel_components)
   for (int J = 0; J < 6; ++J) {
     const auto strained = [&](double strain) {
