@@ -1,9 +1,9 @@
 # The Python scripts of scripts/, run against the demcp of this build (label cli).
 add_test(NAME Scripts.CalibrateCurve
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/test_calibrate_curve.py $<TARGET_FILE:demcp>
+         COMMAND ${DEMCP_PYTHON_DEFAULT} ${CMAKE_CURRENT_LIST_DIR}/test_calibrate_curve.py $<TARGET_FILE:demcp>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Scripts.CalibrateCurve PROPERTIES LABELS cli)
 add_test(NAME Scripts.TextureExampleFrame
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/test_texture_example_frame.py $<TARGET_FILE:demcp>
+         COMMAND ${DEMCP_PYTHON_DEFAULT} ${CMAKE_CURRENT_LIST_DIR}/test_texture_example_frame.py $<TARGET_FILE:demcp>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(Scripts.TextureExampleFrame PROPERTIES LABELS cli)

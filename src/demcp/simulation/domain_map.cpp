@@ -33,8 +33,11 @@ DomainMap domain_map(const Config& base, const DomainOptions& options) {
       const AffineParts parts = affine_parts(fabric, axes, aspect);
       for (double ratio : options.stiffness_ratios) add(axes, aspect, ratio, false, parts.at(modulus, ratio));
     }
-  for (const DomainSample& d : options.probes) {
+  const int probes = static_cast<int>(options.probes.size());
+  for (int k = 0; k < probes; ++k) {
+    const DomainSample& d = options.probes[k];
     const PairModel p = pair_family(d.axes, d.aspect, modulus, d.stiffness_ratio);
+    if (options.on_probe) options.on_probe(k + 1, probes);
     const ElasticReport r = measure_elastic(apply_pair_model(assembly.system, p, safety), probe_settings(c));
     add(d.axes, d.aspect, d.stiffness_ratio, true, rotate_voigt_stiffness(r.C_sample, g));
   }

@@ -206,6 +206,7 @@ FitResult fit_pair_model(const CubicTarget& target, const Config& base, const Fi
       break;
     const double modulus = predicted.scale;
     const PairModel p = pair_family(axes, std::exp(x[0]), modulus, std::exp(x[1]));
+    if (options.on_probe) options.on_probe(probe + 1, options.probe_iterations + 1);
     const ElasticReport r = measure_elastic(apply_pair_model(assembly.system, p, safety), settings);
     const CubicTarget measured{r.crystal.C11, r.crystal.C12, r.crystal.C44};
     const CubicTarget affine{modulus * unit_affine.C11, modulus * unit_affine.C12, modulus * unit_affine.C44};
