@@ -15,7 +15,7 @@ demcp_add_test(test_threads_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_threads_c
 # Unload-reload: refusals of bad lists and fractions, and a resume mid-unload to the same bits.
 demcp_add_test(test_unload_reload_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_unload_reload.cpp LABEL cli)
 # demcp texture on synthetic frames: fibres, random orientations, the gauge section, bad input.
-demcp_add_test(test_texture_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_texture.cpp LIBS demcp_io demcp_crystal LABEL cli)
+demcp_add_test(test_texture_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_texture.cpp LIBS demcp_io demcp_crystal demcp_util LABEL cli)
 # The flags every computing command shares, progress lines, --threads 1 and 2 alike on `elastic`, and
 # the Python interpreter chosen by DEMCP_PYTHON and checked for numpy and matplotlib.
 demcp_add_test(test_common_flags SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_common_flags.cpp LIBS demcp_util LABEL cli)

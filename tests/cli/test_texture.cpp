@@ -17,6 +17,7 @@
 #include "../support/cli.hpp"
 #include "demcp/crystal/orientation.hpp"
 #include "demcp/io/vtu_writer.hpp"
+#include "demcp/util/locations.hpp"
 
 namespace fs = std::filesystem;
 using demcp::Quat;
@@ -104,7 +105,7 @@ TEST(TextureCli, ACubeFibreIsAllHundredAndPeaksAtTheCentre) {
   const auto& ipf = j["inverse_pole_figure"];
   EXPECT_EQ(ipf["mrd"][0][0].get<double>(), std::stod(fmt::format("{:.4g}", ipf["max_mrd"].get<double>())));
   EXPECT_NE(r.output.find("<100> 1.0000, <110> 0.0000, <111> 0.0000"), std::string::npos) << r.output;
-  if (run_shell("/usr/bin/python3 -c 'import matplotlib, numpy'").code == 0) {
+  if (demcp::python_plot_problem(demcp::python_interpreter()).empty()) {
     ASSERT_TRUE(fs::exists(dir / "t.png")) << r.output;
     std::ifstream png(dir / "t.png", std::ios::binary);
     char magic[4]{};

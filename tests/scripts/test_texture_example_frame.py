@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """scripts/texture_example_frame.py writes frames that `demcp texture` reads: a sharp <111> fibre
 along z is all <111> (and its tensile axis is within 15 deg of no <100> or <110>: the nearest are
 54.7 and 35.3 deg away), a sharp <100> fibre all <100>; all elements lie within 10 mm of the
