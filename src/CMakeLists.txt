@@ -20,7 +20,7 @@ function(demcp_add_component name)
   set_property(GLOBAL APPEND PROPERTY DEMCP_COMPONENTS demcp_${name})
 endfunction()
 
-foreach(concern core util config crystal analysis manybody io neighbor packing bonds backend dynamics loading simulation)
+foreach(concern core util config crystal analysis manybody plasticity io neighbor packing bonds backend dynamics loading simulation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/demcp/${concern}/CMakeLists.txt)
     add_subdirectory(demcp/${concern})
   endif()

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+// Slip systems of cubic crystals in the crystal frame (docs/crystal_plasticity.md): FCC {111}<110>
+// in DAMASK's order (lattice.f90, Schmid–Boas labels B2 B4 B5 C1 C3 C5 A2 A3 A6 D1 D4 D6) and BCC
+// {110}<111> in FEPX's order. Each system is a unit slip direction s and a unit plane normal n.
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "demcp/core/math.hpp"
+
+namespace demcp {
+
+enum class Lattice : std::uint8_t { fcc, bcc };
+
+inline constexpr int slip_system_count = 12;
+
+struct SlipSystem {
+  Vec3 s;  // slip direction (unit)
+  Vec3 n;  // slip-plane normal (unit)
+};
+
+using SlipSystems = std::array<SlipSystem, slip_system_count>;
+using SlipMatrix = Eigen::Matrix<double, slip_system_count, slip_system_count>;
+using SlipVector = Eigen::Matrix<double, slip_system_count, 1>;
+
+// The twelve systems of the lattice, in the order above.
+const SlipSystems& slip_systems(Lattice lattice);
+
+// Schmid tensor P = s ⊗ n: τ = s·σ·n = σ : P, and a slip γ shears by L_p = γ P.
+inline Mat3 schmid_tensor(const SlipSystem& sys) { return sys.s * sys.n.transpose(); }
+
+// Schmid factor cos φ cos λ of a tensile axis (any length): (s·a)(n·a)/|a|², signed.
+inline double schmid_factor(const SlipSystem& sys, const Vec3& axis) {
+  return sys.s.dot(axis) * sys.n.dot(axis) / axis.squaredNorm();
+}
+
+// sym P_α : sym P_β. A slip Δγ_β of an element whose bonds act as an isotropic elastic medium of
+// shear modulus μ lowers τ_α by 2μ (sym P_α : sym P_β) Δγ_β (μ Δγ on its own system, where the
+// entry is ½): the elastic feedback the slip update solves with.
+SlipMatrix schmid_interaction(Lattice lattice);
+
+// Hardening matrix h_αβ: 1 on the diagonal and for coplanar systems (the same plane), q otherwise.
+SlipMatrix hardening_matrix(Lattice lattice, double latent_ratio);
+
+}  // namespace demcp

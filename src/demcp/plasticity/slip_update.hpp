@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+// DAMASK's phenopowerlaw (Roters et al., Comput. Mater. Sci. 158, 420 (2019)) on the slip systems of
+// one element, and the update of its state over one time step (docs/crystal_plasticity.md):
+//   γ̇_α = γ̇₀ |τ_α/ξ_α|ⁿ sgn τ_α
+//   ξ̇_α = h₀ |1 − ξ_α/ξ∞|ᵃ sgn(1 − ξ_α/ξ∞) Σ_β h_αβ |γ̇_β|   (the saturation of the receiving system α)
+#pragma once
+#include <cmath>
+
+#include "demcp/plasticity/slip_systems.hpp"
+
+namespace demcp {
+
+struct SlipLaw {
+  double crss = 1.6e6;             // ξ₀ (Pa)
+  double saturation_crss = 96.4e6;  // ξ∞ (Pa)
+  double hardening_modulus = 350e6;  // h₀ (Pa)
+  double hardening_exponent = 0.6;   // a
+  double rate_exponent = 20;         // n
+  double reference_rate = 3e-3;      // γ̇₀ (1/s)
+};
+
+// γ̇ of one system. |τ/ξ|ⁿ is capped at e^300 so that a far over-stressed trial state gives a huge
+// but finite rate (and slope, and Newton matrix), which the implicit update then brings down.
+inline double slip_rate(const SlipLaw& law, double tau, double xi) {
+  const double r = std::abs(tau) / xi;
+  if (r == 0) return 0;
+  const double rate = law.reference_rate * std::exp(std::min(law.rate_exponent * std::log(r), 300.0));
+  return tau < 0 ? -rate : rate;
+}
+
+// dγ̇/dτ of one system (≥ 0).
+inline double slip_rate_slope(const SlipLaw& law, double tau, double xi) {
+  const double r = std::abs(tau) / xi;
+  if (r == 0) return 0;
+  return law.rate_exponent * law.reference_rate *
+         std::exp(std::min((law.rate_exponent - 1) * std::log(r), 300.0)) / xi;
+}
+
+// h₀ |1 − ξ/ξ∞|ᵃ sgn(1 − ξ/ξ∞): the hardening per unit of (interaction-weighted) slip.
+inline double hardening_slope(const SlipLaw& law, double xi) {
+  const double x = 1.0 - xi / law.saturation_crss;
+  const double h = law.hardening_modulus * std::pow(std::abs(x), law.hardening_exponent);
+  return x < 0 ? -h : h;
+}
+
+struct SlipStep {
+  SlipVector dgamma;  // slip of each system over the step
+  SlipVector tau;     // resolved shear stress at the end of the step (Pa)
+  int iterations;     // Newton iterations (0: the explicit rate was accurate enough)
+};
+
+// The slip of one element over dt, backward Euler with the element's elastic feedback:
+//   Δγ = dt γ̇(τ_trial − 2μ A Δγ, ξ),  A = schmid_interaction,
+// τ_trial the resolved shear stresses before this step's slip, μ the element's effective shear
+// modulus. Explicit where every system's dt ∂γ̇/∂τ μ is below 1e-3 (then backward and forward Euler
+// differ by less than that fraction); Newton from Δγ = 0 otherwise, which for one active system
+// converges monotonically (the residual is increasing and concave), halving steps that would raise
+// the residual. It cannot slip past the stress it relaxes, so it is stable at any dt; tested for
+// n up to 50 with trial stresses up to about 2.5 ξ (tests/unit/plasticity/test_slip_update.cpp).
+SlipStep slip_step(const SlipLaw& law, const SlipMatrix& A, const SlipVector& tau_trial, const SlipVector& xi,
+                   double mu, double dt);
+
+// ξ after a step of slip Δγ (explicit in ξ). The law's fixed point is ξ∞: a step that would cross it
+// stops there (exact for the law, which reaches ξ∞ in finite slip for a < 1 and never crosses it).
+void harden(const SlipLaw& law, const SlipMatrix& h, const SlipVector& dgamma, SlipVector& xi);
+
+// Plastic velocity gradient increment ΔL_p = Σ_α Δγ_α s_α ⊗ n_α (crystal frame).
+Mat3 plastic_increment(const SlipSystems& systems, const SlipVector& dgamma);
+
+// Rotation matrix exp([w]×) of a rotation vector w (Rodrigues).
+Mat3 rotation_from_vector(const Vec3& w);
+
+// The axial vector w of the skew part of M: skew(M) v = w × v.
+inline Vec3 axial_vector(const Mat3& M) {
+  return 0.5 * Vec3(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1));
+}
+
+// The lattice's sample → crystal matrix g after a step in which the element's material turned by
+// the spin increment dw (sample frame, rotation vector) and slipped by ΔL_p (sample frame): the
+// lattice turns by the elastic spin, dw less the plastic spin axial(skew ΔL_p), so g ← g exp(−[w_e]×).
+inline Mat3 rotate_lattice(const Mat3& g, const Vec3& dw, const Mat3& dLp_sample) {
+  return g * rotation_from_vector(dw - axial_vector(dLp_sample)).transpose();
+}
+
+// Best-fit velocity gradient of an element's neighbourhood (the rate analogue of the best-fit F of
+// analysis/local_strain): L = (Σ_j Δv_j ⊗ x_j)(Σ_j x_j ⊗ x_j)⁻¹ from the sums over its bonded
+// neighbours. Zero where the neighbours do not span 3D (det below 1e-12 of the scale, as OVITO).
+inline Mat3 best_fit_velocity_gradient(const Mat3& sum_dv_x, const Mat3& sum_x_x) {
+  const double scale = sum_x_x.trace();
+  const double det = sum_x_x.determinant();
+  if (!(det > 1e-12 * scale * scale * scale)) return Mat3::Zero();
+  return sum_dv_x * sum_x_x.inverse();
+}
+
+}  // namespace demcp

@@ -1,0 +1,4 @@
+demcp_add_test(test_slip_systems
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/plasticity/test_slip_systems.cpp LIBS demcp_plasticity)
+demcp_add_test(test_slip_update
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/plasticity/test_slip_update.cpp LIBS demcp_plasticity)
