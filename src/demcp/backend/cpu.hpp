@@ -61,5 +61,17 @@ double kinetic_energy(const System& s);
 double free_kinetic_energy(const System& s);
 // Elastic energy stored in all intact bonds (J).
 double bond_energy(const System& s);
+// Crystal plasticity (slip_stage.cpp, docs/crystal_plasticity.md). setup_slip sizes the slip stage's
+// data and, unless a checkpoint's state is already there, sets each element's lattice from its grain,
+// ξ to plasticity.crss and γ to zero; nothing (and frees it all) when plasticity.model is bonds.
+void setup_slip(System& s);
+// Stage, after the forces of the step: per element the stress of its bonds, the slip, the lattice's
+// turn; then every bond's reference state carried by the plastic deformation. Skipped when off.
+void slip_stage(System& s);
+// Σ_e of the plastic work of every element so far (J); 0 when off.
+double plastic_work(const System& s);
+// The many-body term's reference vectors and V_i⁻¹ from the bonds' ref_branch, per element in
+// parallel (after the slip stage moved them).
+void refresh_manybody_references(System& s);
 
 }  // namespace demcp::cpu

@@ -117,6 +117,21 @@ void refresh_manybody(System& s) {
   M.stale = false;
 }
 
+void refresh_manybody_references(System& s) {
+  if (!manybody_on(s)) return;
+  if (s.manybody.stale || !reference_current(s)) return refresh_manybody(s);
+  ManyBodyData& M = s.manybody;
+  const BondAdjacency& adj = s.adjacency;
+  const auto n = static_cast<std::ptrdiff_t>(s.elements.size());
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
+    const auto el = static_cast<std::size_t>(ei);
+    for (std::uint32_t k = adj.offset[el]; k < adj.offset[el + 1]; ++k) set_reference(M, s.bonds, adj.entries[k], k);
+    precompute(s, el);
+  }
+  M.changed.clear();
+}
+
 void evaluate_manybody(System& s) {
   if (!manybody_on(s)) return;
   if (s.manybody.stale || !reference_current(s)) refresh_manybody(s);

@@ -229,6 +229,34 @@ const std::vector<ParamSpec>& parameter_table() {
        .doc = "ΔC44 of local_strain (crystal frame); it adds to C44. ΔC may be indefinite: the pair "
               "bonds must carry the modes the local strain cannot see (THEORY.md §2.3)."},
 
+      {.key = "plasticity.model", .type = choice, .default_value = "bonds", .choices = {"bonds", "slip"},
+       .doc = "What plastic flow is: bonds that break and re-form (the paper's model, MODEL.md §5), or "
+              "crystal plasticity on the slip systems of each element's lattice, with bonds carried by "
+              "the plastic deformation (docs/crystal_plasticity.md). With slip, bonds.break_in_shear "
+              "is false unless set: slip is plasticity, not damage."},
+      {.key = "plasticity.lattice", .type = choice, .default_value = "fcc", .choices = {"fcc", "bcc"},
+       .doc = "Slip systems: fcc {111}<110> or bcc {110}<111>, 12 each (docs/crystal_plasticity.md)."},
+      {.key = "plasticity.crss", .type = real, .unit = "Pa", .default_value = "1.6e6", .min = 0,
+       .min_exclusive = true,
+       .doc = "ξ₀: initial slip resistance of every system (DAMASK's Cu: 1.6 MPa)."},
+      {.key = "plasticity.saturation_crss", .type = real, .unit = "Pa", .default_value = "96.4e6", .min = 0,
+       .min_exclusive = true,
+       .doc = "ξ∞: the slip resistance hardening saturates at (DAMASK's Cu: 96.4 MPa)."},
+      {.key = "plasticity.hardening_modulus", .type = real, .unit = "Pa", .default_value = "350e6", .min = 0,
+       .doc = "h₀ of ξ̇_α = h₀|1 − ξ_α/ξ∞|ᵃ sgn(1 − ξ_α/ξ∞) Σ_β h_αβ|γ̇_β|; 0: no hardening."},
+      {.key = "plasticity.hardening_exponent", .type = real, .default_value = "0.6", .min = 0,
+       .min_exclusive = true,
+       .doc = "a of the hardening law (DAMASK's Cu: 0.6)."},
+      {.key = "plasticity.rate_exponent", .type = real, .default_value = "20", .min = 1, .max = 200,
+       .doc = "n of the flow rule γ̇ = γ̇₀|τ/ξ|ⁿ sgn τ; large n is nearly rate-independent (DAMASK's "
+              "Cu: 20)."},
+      {.key = "plasticity.reference_rate", .type = real, .unit = "1/s", .default_value = "0", .min = 0,
+       .doc = "γ̇₀ of the flow rule; 0 means the grips' nominal strain rate (2 × loading.velocity over "
+              "the initial grip gap), so that an explicit run, far faster than a laboratory test, "
+              "flows at the stresses the law gives at its reference rate."},
+      {.key = "plasticity.latent_ratio", .type = real, .default_value = "1.4", .min = 0,
+       .doc = "q: h_αβ is 1 for α = β and for systems on the same plane, q otherwise."},
+
       {.key = "dynamics.damping", .type = real, .default_value = "0.7", .min = 0, .max = 1,
        .max_exclusive = true,
        .doc = "α of the PFC local damping F_d = −α|F|sign(v), per component of forces and "

@@ -8,6 +8,7 @@
 #include "demcp/bonds/failure.hpp"
 #include "demcp/core/math.hpp"
 #include "demcp/crystal/direction_stiffness.hpp"
+#include "demcp/plasticity/slip_model.hpp"
 
 namespace demcp {
 
@@ -69,6 +70,7 @@ struct Model {
   DampingModel damping;
   ContactModel contact;
   ManyBodyModel manybody;
+  SlipModel plasticity;  // crystal plasticity on slip systems, or none (the bonds' own)
   DirectionLaw normal_law;  // direction factor of k̄n in the crystal frame (MODEL.md §4)
   DirectionLaw shear_law;   // direction factor of k̄s
   std::vector<Mat3> grain_g;  // per grain: sample -> crystal rotation g

@@ -36,6 +36,7 @@ void step(System& s, bool measure) {
   accumulate_forces(s);          // 3-4. forces at t + dt
   if (measure) cpu::measure_balance(s);  // grip reactions, unbalanced-force ratio (undamped resultants)
   cpu::damp_and_half_kick(s);    // 5. local damping (with v(t + dt/2)); 6. v(t + dt/2) -> v(t + dt)
+  cpu::slip_stage(s);            // 6b. plasticity.model slip: slip per element, bond references carried along
   cpu::collect_bond_events(s);   // 7. bonds over their strength, in id order
   apply_bond_events(s);          // 8. break, reform or fail for good; harden
   if (s.model.bond.rewiring && (s.step + 1) % static_cast<std::uint64_t>(s.model.bond.rewiring_interval) == 0) {

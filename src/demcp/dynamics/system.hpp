@@ -8,6 +8,7 @@
 #include "demcp/core/bonds.hpp"
 #include "demcp/core/cell.hpp"
 #include "demcp/core/elements.hpp"
+#include "demcp/core/slip_state.hpp"
 #include "demcp/dynamics/model.hpp"
 #include "demcp/neighbor/pair_search.hpp"
 #include "demcp/manybody/local_strain_energy.hpp"
@@ -82,6 +83,8 @@ struct System {
   StepMeasures measures;
   ManyBodyData manybody;
   ContactList contacts;
+  SlipState slip_state;  // per element, when plasticity.model is slip (core/slip_state.hpp)
+  SlipData slip;         // the slip stage's derived data and scratch
   std::vector<std::uint32_t> events;  // scratch: bonds whose criterion was met this step, in id order
   std::vector<PairCandidate> new_pairs;  // scratch: unbonded pairs within the bonding gap (rewiring), sorted
   std::vector<std::uint32_t> visit_stamp;  // scratch for neighbourhood walks (hardening), per bond

@@ -36,10 +36,10 @@ static_assert(sizeof(Motion) == 1 && sizeof(BondState) == 1, "enum sections are 
 constexpr std::array<char, 8> magic = {'D', 'E', 'M', 'C', 'P', 'C', 'K', 'P'};
 
 // Which header count a section's length must equal.
-enum class Count : std::uint8_t { elements, bonds, loading_state, loading_ids, run_state };
+enum class Count : std::uint8_t { elements, bonds, loading_state, loading_ids, run_state, slip };
 
 struct Counts {
-  std::uint64_t elements = 0, bonds = 0, loading_state = 0, loading_ids = 0, run_state = 0;
+  std::uint64_t elements = 0, bonds = 0, loading_state = 0, loading_ids = 0, run_state = 0, slip = 0;
 
   std::uint64_t of(Count c) const {
     switch (c) {
@@ -48,6 +48,7 @@ struct Counts {
       case Count::loading_state: return loading_state;
       case Count::loading_ids: return loading_ids;
       case Count::run_state: return run_state;
+      case Count::slip: return slip;
     }
     return 0;
   }
@@ -58,13 +59,14 @@ struct Counts {
       case Count::loading_state: return "n_loading_state";
       case Count::loading_ids: return "n_loading_ids";
       case Count::run_state: return "n_run_state";
+      case Count::slip: return "n_slip";
     }
     return "";
   }
 };
 
-// The section table of format version 3 (version 2 lacked the bonds' many-body reference BRFB, version 1
-// also stored the bond radius and normal force): f(tag, count, array) for every stored array, in file order.
+// The section table of format version 4 (version 3 lacked the slip sections, version 2 the bonds'
+// many-body reference BRFB; version 1 also stored the bond radius and normal force): f(tag, count, array) for every stored array, in file order.
 // D is CheckpointData or const CheckpointData, so writing, reading and sizing share this one list.
 template <class D, class F>
 void for_each_section(D& d, F&& f) {
@@ -98,6 +100,10 @@ void for_each_section(D& d, F&& f) {
   f("BSLP", Count::bonds, b.slip);
   f("BREF", Count::bonds, b.times_reformed);
   f("BSTA", Count::bonds, b.state);
+  f("SLAT", Count::slip, d.slip.lattice);
+  f("SXI_", Count::slip, d.slip.crss);
+  f("SGAM", Count::slip, d.slip.gamma);
+  f("SWRK", Count::slip, d.slip.plastic_work);
   f("LDST", Count::loading_state, d.loading_state);
   f("LDID", Count::loading_ids, d.loading_ids);
   f("RUNJ", Count::run_state, d.run_state_json);
@@ -129,7 +135,11 @@ std::optional<std::string> find_problem(const CheckpointData& d) {
   const std::size_t m = b.i.size();
   std::optional<std::string> problem;
   for_each_section(d, [&](const char* tag, Count count, const auto& array) {
-    const std::size_t want = count == Count::elements ? n : count == Count::bonds ? m : array.size();
+    const std::size_t slip_n = d.slip.lattice.empty() ? 0 : n;
+    const std::size_t want = count == Count::elements ? n
+                             : count == Count::bonds  ? m
+                             : count == Count::slip   ? slip_n
+                                                      : array.size();
     if (!problem && array.size() != want) {
       problem = fmt::format("array '{}' has {} entries, expected {}", tag, array.size(), want);
     }
@@ -160,6 +170,15 @@ std::optional<std::string> find_problem(const CheckpointData& d) {
       return bad(fmt::format("motion {} is not 0 (free), 1 (grip_bottom) or 2 (grip_top)",
                              static_cast<unsigned>(e.motion[k])));
     }
+  }
+
+  for (std::size_t k = 0; k < d.slip.size(); ++k) {
+    const auto bad = [&](const std::string& what) { return fmt::format("element {}: {}", k, what); };
+    const Mat3& g = d.slip.lattice[k];
+    if (!g.allFinite() || !((g * g.transpose() - Mat3::Identity()).norm() < 1e-6)) return bad("lattice is not a rotation");
+    if (!d.slip.crss[k].allFinite() || !(d.slip.crss[k].minCoeff() > 0)) return bad("crss is not finite and positive");
+    if (!d.slip.gamma[k].allFinite()) return bad("slip gamma is not finite");
+    if (!std::isfinite(d.slip.plastic_work[k])) return bad("plastic_work is not finite");
   }
 
   const auto finite_nonnegative = [](double x) { return std::isfinite(x) && x >= 0; };
@@ -316,6 +335,7 @@ void write_checkpoint(const std::filesystem::path& path, const CheckpointData& d
   w.value(static_cast<std::uint64_t>(data.loading_state.size()));
   w.value(static_cast<std::uint64_t>(data.loading_ids.size()));
   w.value(static_cast<std::uint64_t>(data.run_state_json.size()));
+  w.value(static_cast<std::uint64_t>(data.slip.size()));
   for_each_scalar(data, [&](const auto& v) { w.value(v); });
   w.value(static_cast<std::uint8_t>(data.cell.periodic ? 1 : 0));
   w.bytes(data.cell.H.data(), sizeof(Mat3));
@@ -351,6 +371,7 @@ CheckpointData read_checkpoint(const std::filesystem::path& path) {
   counts.loading_state = r.value<std::uint64_t>("header");
   counts.loading_ids = r.value<std::uint64_t>("header");
   counts.run_state = r.value<std::uint64_t>("header");
+  counts.slip = r.value<std::uint64_t>("header");
   CheckpointData d;
   for_each_scalar(d, [&](auto& v) { v = r.value<std::remove_cvref_t<decltype(v)>>("header"); });
   const auto periodic = r.value<std::uint8_t>("header");
@@ -361,7 +382,7 @@ CheckpointData read_checkpoint(const std::filesystem::path& path) {
   // Every count is bounded by the file size (each entry takes at least one byte), so the size the
   // header implies is computed without overflow, and checked before anything is allocated.
   for (const Count c : {Count::elements, Count::bonds, Count::loading_state, Count::loading_ids,
-                        Count::run_state}) {
+                        Count::run_state, Count::slip}) {
     if (counts.of(c) > r.size()) {
       r.fail(fmt::format("header: {} = {} is more than a {}-byte file can hold", counts.name(c),
                          counts.of(c), r.size()));

@@ -2,15 +2,16 @@
 // Restart files: everything a run needs to continue bit-for-bit (ECOSYSTEM.md §1.6), as one binary,
 // little-endian, versioned file with a CRC-32 over its content, written atomically (atomic_file.hpp).
 //
-// Format version 3, in file order (u8/u16/u32/u64/i8/i32 little-endian integers, f64 IEEE 754):
+// Format version 4, in file order (u8/u16/u32/u64/i8/i32 little-endian integers, f64 IEEE 754):
 //   "DEMCPCKP"                       8 bytes magic
-//   version                          u32 (= 3)
+//   version                          u32 (= 4)
 //   header                           u64 n (elements), m (bonds), n_loading_state, n_loading_ids,
-//                                    n_run_state (bytes of run_state_json); f64 dt, time; u64 step;
+//                                    n_run_state (bytes of run_state_json), n_slip (0 or n);
+//                                    f64 dt, time; u64 step;
 //                                    u64 broken_tension, broken_shear, reformed, failed_permanently,
 //                                    created; u64 config_hash, rng_state; u8 periodic; f64 H[9]
-//                                    (column-major)                              = 193 bytes
-//   31 sections, in the order of the table in checkpoint.cpp, each:
+//                                    (column-major)                              = 201 bytes
+//   35 sections, in the order of the table in checkpoint.cpp, each:
 //                                    4-char tag, u32 element size, u64 count, count × size raw bytes
 //       elements (count n):  x x_ref v omega force torque (3 f64), radius inv_mass inv_inertia (f64),
 //                            grain (i32), motion (u8)                    = 173 bytes per element
@@ -20,9 +21,12 @@
 //                                                                        = 190 bytes per bond
 //                            (version 2 lacked ref_branch; version 1 also stored the bond radius and
 //                            normal force, which follow from the rest: core/bonds.hpp)
+//       slip (count n_slip): lattice (9 f64), crss gamma (12 f64), plastic_work (f64)
+//                                                                        = 272 bytes per element
+//                            (version 3 lacked the slip sections and n_slip)
 //       loading_state (f64), loading_ids (u32), run_state_json (u8)
 //   CRC-32 (IEEE 802.3)              u32 of every byte before it
-// Fixed overhead: 12 + 193 + 31 × 16 + 4 = 705 bytes.
+// Fixed overhead: 12 + 201 + 35 × 16 + 4 = 777 bytes.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -35,10 +39,11 @@
 #include "demcp/core/bonds.hpp"
 #include "demcp/core/cell.hpp"
 #include "demcp/core/elements.hpp"
+#include "demcp/core/slip_state.hpp"
 
 namespace demcp {
 
-inline constexpr std::uint32_t checkpoint_format_version = 3;
+inline constexpr std::uint32_t checkpoint_format_version = 4;
 
 
 // What a restart needs, as plain data. Of `bonds`, the per-step outputs force_j, torque_i and failing are not stored (the next force evaluation recomputes them): read_checkpoint sizes them
@@ -51,6 +56,7 @@ struct CheckpointData {
   double time = 0;
   std::uint64_t step = 0;
   BondCounters counters;
+  SlipState slip;  // empty, or one entry per element (plasticity.model slip)
   std::uint64_t config_hash = 0;
   std::uint64_t rng_state = 0;
   // The loading machine's state, laid out by the caller (grip and marker element lists, peak stress...):

@@ -7,12 +7,11 @@
 #include <cstdint>
 
 #include "demcp/core/math.hpp"
+#include "demcp/core/slip_state.hpp"
 
 namespace demcp {
 
 enum class Lattice : std::uint8_t { fcc, bcc };
-
-inline constexpr int slip_system_count = 12;
 
 struct SlipSystem {
   Vec3 s;  // slip direction (unit)
@@ -21,7 +20,6 @@ struct SlipSystem {
 
 using SlipSystems = std::array<SlipSystem, slip_system_count>;
 using SlipMatrix = Eigen::Matrix<double, slip_system_count, slip_system_count>;
-using SlipVector = Eigen::Matrix<double, slip_system_count, 1>;
 
 // The twelve systems of the lattice, in the order above.
 const SlipSystems& slip_systems(Lattice lattice);

@@ -154,6 +154,17 @@ Model model_from_config(const Config& c) {
   m.boundary_bonds =
       c.get_string("grains.boundary_bonds") == "mean" ? Model::BoundaryBonds::mean : Model::BoundaryBonds::contact_grain;
   m.density = c.get_real("material.density");
+  SlipModel& p = m.plasticity;
+  p.enabled = c.get_string("plasticity.model") == "slip";
+  p.lattice = c.get_string("plasticity.lattice") == "bcc" ? Lattice::bcc : Lattice::fcc;
+  p.law.crss = c.get_real("plasticity.crss");
+  p.law.saturation_crss = c.get_real("plasticity.saturation_crss");
+  p.law.hardening_modulus = c.get_real("plasticity.hardening_modulus");
+  p.law.hardening_exponent = c.get_real("plasticity.hardening_exponent");
+  p.law.rate_exponent = c.get_real("plasticity.rate_exponent");
+  p.law.reference_rate = c.get_real("plasticity.reference_rate");
+  p.latent_ratio = c.get_real("plasticity.latent_ratio");
+  if (p.enabled && !c.is_set_by_user("bonds.break_in_shear")) b.rules.break_in_shear = false;
   return m;
 }
 
@@ -335,6 +346,7 @@ Assembly build_assembly(const Config& c) {
     throw InputError("key 'bonds.gap_tolerance': no bonds were formed; increase it or check the packing");
   for (std::size_t k = 0; k < e.size(); ++k) e.x_ref[k] = e.x[k];
   cpu::refresh_manybody(s);  // reference vectors of the many-body term: the assembled geometry
+  cpu::setup_slip(s);        // each element's lattice from its grain (plasticity.model slip)
   a.critical_dt = critical_timestep(s);
   const double dt_user = c.get_real("dynamics.timestep");
   const double safety = c.get_real("dynamics.safety_factor");

@@ -185,6 +185,12 @@ RunChecks make_checks(const Config& c, const System& s, const RunState& st) {
 RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunState& st, RunChecks& checks,
                     const CurveSoFar* resumed);
 
+// plasticity.reference_rate 0: γ̇₀ is the grips' nominal strain rate (docs/crystal_plasticity.md).
+void set_reference_rate(System& s, const TensileRig& rig) {
+  SlipLaw& law = s.model.plasticity.law;
+  if (s.model.plasticity.enabled && law.reference_rate == 0) law.reference_rate = 2 * rig.velocity / rig.grip_gap0;
+}
+
 }  // namespace
 
 CheckpointData checkpoint_of(const System& s) {
@@ -196,6 +202,7 @@ CheckpointData checkpoint_of(const System& s) {
   d.time = s.time;
   d.step = s.step;
   d.counters = s.counters;
+  d.slip = s.slip_state;
   return d;
 }
 
@@ -216,6 +223,7 @@ RunOutcome run_tensile_test(const Config& config, const RunOptions& opt) {
                          grip_hold_length(config, a.geometry, r_max), ramp);
   st.floaters_removed = a.floaters_removed;
   st.critical_dt = a.critical_dt;
+  set_reference_rate(s, st.rig);
   evaluate_forces(s, true);
   // Viscous damping is integrated explicitly: the mid-step velocity is scaled by 1 - c dt per step,
   // which grows without bound from c dt = 2 on, whatever the bonds; below it their stiffness narrows
@@ -273,9 +281,11 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   s.time = d.time;
   s.step = d.step;
   s.counters = d.counters;
+  s.slip_state = std::move(d.slip);
   threads::configure_threads(opt.threads, s.elements.size());
   RunState st;
   unpack_run_state(d, latest->string(), st, s);
+  set_reference_rate(s, st.rig);
   const std::int64_t max_steps = opt.max_steps > 0 ? opt.max_steps : st.max_steps;
   if (max_steps <= 0)
     throw InputError("--resume " + dir.string() + ": the run has no step limit of its own (" +
@@ -299,6 +309,9 @@ RunOutcome resume_tensile_test(const fs::path& dir, const RunOptions& opt) {
   const double dt0 = initial_timestep(config, st.critical_dt);  // as build_assembly set it
   s.dt_fraction = dt0 > st.critical_dt ? 0.0 : dt0 / st.critical_dt;
   build_adjacency(s);
+  if (s.model.plasticity.enabled && s.slip_state.size() != s.elements.size())
+    throw InputError(source + ": it has no slip state for plasticity.model slip");
+  cpu::setup_slip(s);
   RunOptions o = opt;
   o.out_dir = dir;
   RunChecks checks = make_checks(config, s, st);

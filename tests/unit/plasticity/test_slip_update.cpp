@@ -134,7 +134,9 @@ TEST(SlipUpdate, HardeningFollowsTheAnalyticLawAndSaturates) {
         EXPECT_NEAR(1 - xi[0] / law.saturation_crss, x, 2e-4) << "a " << a << " Γ " << G;
       }
     }
-    if (a < 1) EXPECT_NEAR(xi[0] / law.saturation_crss, 1.0, 1e-3) << a;
+    if (a < 1) {
+      EXPECT_NEAR(xi[0] / law.saturation_crss, 1.0, 1e-3) << a;
+    }
     // Latent systems harden q times as fast as coplanar ones (ξ equal).
     SlipVector x1 = SlipVector::Constant(law.crss);
     harden(law, h, dgamma, x1);

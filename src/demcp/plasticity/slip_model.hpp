@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// What the crystal plasticity of the elements is (plasticity.* keys): off (the paper's bond model)
+// or the phenopowerlaw on the slip systems of a cubic lattice (docs/crystal_plasticity.md).
+#pragma once
+#include "demcp/plasticity/slip_update.hpp"
+
+namespace demcp {
+
+struct SlipModel {
+  bool enabled = false;  // plasticity.model: slip
+  Lattice lattice = Lattice::fcc;
+  SlipLaw law;
+  double latent_ratio = 1.4;  // q of the hardening matrix
+};
+
+// Derived data and scratch of the slip stage, sized at set-up (no allocation in the step).
+struct SlipData {
+  SlipMatrix interaction;       // schmid_interaction of the lattice
+  SlipMatrix hardening;         // hardening_matrix of the lattice
+  std::vector<double> volume;   // per element: its volume V_e (m³)
+  std::vector<Mat3> dLp;        // per element: ΔL_p of the last step, sample frame
+};
+
+}  // namespace demcp
