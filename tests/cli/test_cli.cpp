@@ -211,6 +211,24 @@ double csv_value_at_step(const std::string& csv, int step, const std::string& co
 
 TEST(Cli, ResumeContinuesBitIdentically) { expect_resume_bit_identical("resume", small_run); }
 
+namespace {
+// Crystal plasticity on slip systems with a slip resistance low enough that the elements slip within
+// the few hundred steps of these runs (the flow stress of [001] is about 75 MPa).
+const std::string slip =
+    " --set plasticity.model=slip --set plasticity.crss=30e6 --set plasticity.hardening_modulus=100e6"
+    " --set plasticity.rate_exponent=50 --set grains.count=3 --set manybody.type=volumetric"
+    " --set manybody.K_v=20e9";
+}  // namespace
+
+TEST(Cli, ResumeWithSlipContinuesBitIdentically) {
+  // The lattice, slip resistances, slips and plastic work travel in the checkpoint.
+  expect_resume_bit_identical("resume_slip", small_run + slip);
+}
+
+TEST(Cli, SameBitsOnOneAndTwoThreadsWithSlip) {
+  expect_same_bits_on_one_and_two_threads("threads_slip", threads_run + slip);
+}
+
 TEST(Cli, ResumeWithRewiringContinuesBitIdentically) {
   // Bonds created before the checkpoint travel in it; more are created after the resume. Rewiring makes
   // only a few bonds in this small pull; seed 3's packing makes some on both sides of step 200.

@@ -68,6 +68,9 @@ void setup_slip(System& s);
 // Stage, after the forces of the step: per element the stress of its bonds, the slip, the lattice's
 // turn; then every bond's reference state carried by the plastic deformation. Skipped when off.
 void slip_stage(System& s);
+// The second half of slip_stage: every intact bond's rest length, shear force and many-body reference
+// carried by the mean ΔL_p of its two ends (s.slip.dLp).
+void carry_bond_references(System& s);
 // Σ_e of the plastic work of every element so far (J); 0 when off.
 double plastic_work(const System& s);
 // The many-body term's reference vectors and V_i⁻¹ from the bonds' ref_branch, per element in

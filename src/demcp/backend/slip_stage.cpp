@@ -63,7 +63,7 @@ void setup_slip(System& s) {
   const SlipModel& m = s.model.plasticity;
   const Elements& e = s.elements;
   const std::size_t n = e.size();
-  D.interaction = schmid_interaction(m.lattice);
+  D.basis = schmid_basis(m.lattice);
   D.hardening = hardening_matrix(m.lattice, m.latent_ratio);
   // V_e: the sphere's volume over the packing's solid fraction (a periodic cell: its volume shared
   // in proportion to the spheres'), the rule of the many-body term, so that Σ V_e σ_e is the
@@ -104,9 +104,7 @@ void slip_stage(System& s) {
     const Mat3 sigma = (0.5 / volume) * (nb.stress_v + nb.stress_v.transpose());
     const Mat3& g = st.lattice[el];
     const Mat3 sigma_c = g * sigma * g.transpose();  // in the lattice frame
-    SlipVector tau;
-    for (int a = 0; a < slip_system_count; ++a) tau[a] = systems[a].s.dot(sigma_c * systems[a].n);
-    const SlipStep step = slip_step(m.law, D.interaction, tau, st.crss[el], nb.shear_v / volume, dt);
+    const SlipStep step = slip_step(m.law, D.basis, mandel(sigma_c), st.crss[el], nb.shear_v / volume, dt);
     harden(m.law, D.hardening, step.dgamma, st.crss[el]);
     st.gamma[el] += step.dgamma;
     st.plastic_work[el] += volume * step.tau.dot(step.dgamma);
@@ -116,6 +114,11 @@ void slip_stage(System& s) {
     const Mat3 L = best_fit_velocity_gradient(nb.dv_x, nb.x_x);
     st.lattice[el] = rotate_lattice(g, dt * axial_vector(L), dLp);
   }
+  carry_bond_references(s);
+}
+
+void carry_bond_references(System& s) {
+  const SlipData& D = s.slip;
   // Each intact bond's reference state follows the mean plastic deformation ΔL̄ of its ends: the
   // plastic relative displacement Δu = ΔL̄ l of j's end moves the rest length by its normal part and
   // is taken out of the shear spring (which the next evaluation's relative displacement, slip

@@ -62,6 +62,8 @@ Vec3 bunge_from_quat(const Quat& qin) {
 
 Mat3 sample_to_crystal(const Quat& q) { return q.normalized().toRotationMatrix().transpose(); }
 
+Quat orientation_of(const Mat3& g) { return with_nonnegative_w(Quat(Mat3(g.transpose())).normalized()); }
+
 // Shoemake, "Uniform random rotations", Graphics Gems III (1992): three uniform numbers give a unit
 // quaternion uniform on S^3, i.e. a rotation uniform (Haar) on SO(3).
 Quat random_orientation(std::uint64_t seed, std::uint64_t index) {

@@ -18,6 +18,8 @@ Vec3 bunge_from_quat(const Quat& q);
 
 // Passive orientation matrix g (DAMASK as_matrix, Rowenhorst eu2om): crystal-frame vector = g * sample-frame vector.
 Mat3 sample_to_crystal(const Quat& q);
+// Its inverse: the unit quaternion (w ≥ 0) of a rotation matrix g, sample_to_crystal(orientation_of(g)) = g.
+Quat orientation_of(const Mat3& g);
 
 // Uniformly distributed orientation on SO(3) (Shoemake 1992), a pure function of (seed, index):
 // the same grain gets the same orientation whatever the call order or the thread count.

@@ -15,7 +15,7 @@ struct SlipModel {
 
 // Derived data and scratch of the slip stage, sized at set-up (no allocation in the step).
 struct SlipData {
-  SlipMatrix interaction;       // schmid_interaction of the lattice
+  SchmidBasis basis;            // schmid_basis of the lattice
   SlipMatrix hardening;         // hardening_matrix of the lattice
   std::vector<double> volume;   // per element: its volume V_e (m³)
   std::vector<Mat3> dLp;        // per element: ΔL_p of the last step, sample frame

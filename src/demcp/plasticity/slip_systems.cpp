@@ -40,18 +40,19 @@ const SlipSystems& slip_systems(Lattice lattice) {
   return lattice == Lattice::fcc ? fcc : bcc;
 }
 
-SlipMatrix schmid_interaction(Lattice lattice) {
+SchmidBasis schmid_basis(Lattice lattice) {
   const SlipSystems& sys = slip_systems(lattice);
-  SlipMatrix A;
+  SchmidBasis M;
   for (int a = 0; a < slip_system_count; ++a) {
-    const Mat3 Pa = schmid_tensor(sys[a]);
-    const Mat3 Sa = 0.5 * (Pa + Pa.transpose());
-    for (int b = 0; b < slip_system_count; ++b) {
-      const Mat3 Pb = schmid_tensor(sys[b]);
-      A(a, b) = (Sa.cwiseProduct(0.5 * (Pb + Pb.transpose()))).sum();
-    }
+    const Mat3 P = schmid_tensor(sys[a]);
+    M.col(a) = mandel(0.5 * (P + P.transpose()));
   }
-  return A;
+  return M;
+}
+
+SlipMatrix schmid_interaction(Lattice lattice) {
+  const SchmidBasis M = schmid_basis(lattice);
+  return M.transpose() * M;
 }
 
 SlipMatrix hardening_matrix(Lattice lattice, double latent_ratio) {

@@ -4,6 +4,7 @@
 // {110}<111> in FEPX's order. Each system is a unit slip direction s and a unit plane normal n.
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "demcp/core/math.hpp"
@@ -36,6 +37,19 @@ inline double schmid_factor(const SlipSystem& sys, const Vec3& axis) {
 // shear modulus μ lowers τ_α by 2μ (sym P_α : sym P_β) Δγ_β (μ Δγ on its own system, where the
 // entry is ½): the elastic feedback the slip update solves with.
 SlipMatrix schmid_interaction(Lattice lattice);
+
+// Column α: sym P_α in Mandel notation (11, 22, 33, √2·23, √2·13, √2·12), an orthonormal basis of
+// symmetric tensors, so that sym P_α : sym P_β = m_α · m_β and schmid_interaction = MᵀM.
+using SchmidBasis = Eigen::Matrix<double, 6, slip_system_count>;
+SchmidBasis schmid_basis(Lattice lattice);
+
+// A symmetric tensor in Mandel notation (the order above): τ_α = m_α · mandel(σ).
+inline Vec6 mandel(const Mat3& S) {
+  const double r2 = std::sqrt(2.0);
+  Vec6 v;
+  v << S(0, 0), S(1, 1), S(2, 2), r2 * S(1, 2), r2 * S(0, 2), r2 * S(0, 1);
+  return v;
+}
 
 // Hardening matrix h_αβ: 1 on the diagonal and for coplanar systems (the same plane), q otherwise.
 SlipMatrix hardening_matrix(Lattice lattice, double latent_ratio);

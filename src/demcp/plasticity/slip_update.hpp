@@ -49,15 +49,20 @@ struct SlipStep {
   int iterations;     // Newton iterations (0: the explicit rate was accurate enough)
 };
 
-// The slip of one element over dt, backward Euler with the element's elastic feedback:
-//   Δγ = dt γ̇(τ_trial − 2μ A Δγ, ξ),  A = schmid_interaction,
-// τ_trial the resolved shear stresses before this step's slip, μ the element's effective shear
-// modulus. Explicit where every system's dt ∂γ̇/∂τ μ is below 1e-3 (then backward and forward Euler
-// differ by less than that fraction); Newton from Δγ = 0 otherwise, which for one active system
-// converges monotonically (the residual is increasing and concave), halving steps that would raise
-// the residual. It cannot slip past the stress it relaxes, so it is stable at any dt; tested for
-// n up to 50 with trial stresses up to about 2.5 ξ (tests/unit/plasticity/test_slip_update.cpp).
-SlipStep slip_step(const SlipLaw& law, const SlipMatrix& A, const SlipVector& tau_trial, const SlipVector& xi,
+// The slip of one element over dt, backward Euler with the element's elastic feedback: the
+// element's bonds act as an isotropic medium of shear modulus μ, so its stress after the step is
+//   σ = σ_trial − 2μ sym ΔL_p,  Δγ_α = dt γ̇(m_α·σ, ξ_α)      (Mandel vectors m_α = schmid_basis),
+// σ_trial the stress before this step's slip. Explicit where every system's dt ∂γ̇/∂τ μ is below
+// 1e-3 (backward and forward Euler then differ by less than that fraction). Otherwise Newton on
+// the stress: R(σ) = σ − σ_trial + 2μ Σ_α Δγ_α(σ) m_α is the gradient of a convex function (γ̇ rises
+// with τ), its Jacobian I + 2μ Σ dt ∂γ̇/∂τ m_α m_αᵀ is symmetric positive definite, and from the trial
+// state Newton comes down monotonically: each step lowers an over-stressed system's τ by at least
+// about τ/n, then converges quadratically. It cannot slip past the stress it relaxes, and it solves in 6 stress components what
+// would be 12 slips, which are not unique (the Schmid tensors span 5 dimensions). Tested for n up
+// to 50 and trial stresses up to about 2.5 ξ (tests/unit/plasticity/test_slip_update.cpp); far
+// beyond (tens of ξ), the Newton matrix mixes scales beyond double precision and the solve stalls (a run's
+// trial states are one step's elastic increment past a converged state).
+SlipStep slip_step(const SlipLaw& law, const SchmidBasis& M, const Vec6& sigma_trial, const SlipVector& xi,
                    double mu, double dt);
 
 // ξ after a step of slip Δγ (explicit in ξ). The law's fixed point is ξ∞: a step that would cross it

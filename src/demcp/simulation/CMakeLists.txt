@@ -1,3 +1,3 @@
-demcp_add_component(simulation SOURCES assembly.cpp calibration.cpp manybody_fit.cpp fields.cpp frame_fields.cpp frames.cpp tensile_run.cpp resources.cpp run_checks.cpp run_limits.cpp run_resume.cpp bench.cpp
+demcp_add_component(simulation SOURCES assembly.cpp calibration.cpp manybody_fit.cpp fields.cpp frame_fields.cpp frames.cpp slip_outputs.cpp tensile_run.cpp resources.cpp run_checks.cpp run_limits.cpp run_resume.cpp bench.cpp
   DEPENDS demcp_util demcp_loading demcp_config demcp_crystal demcp_io demcp_analysis)
 target_compile_definitions(demcp_simulation PRIVATE DEMCP_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

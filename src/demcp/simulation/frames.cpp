@@ -3,6 +3,7 @@
 
 #include "demcp/bonds/network.hpp"
 #include "demcp/io/vtu_writer.hpp"
+#include "demcp/simulation/slip_outputs.hpp"
 
 namespace demcp {
 
@@ -36,15 +37,17 @@ void write_frame(const std::filesystem::path& path, const System& s, const Eleme
     state.push_back(static_cast<std::int32_t>(B.state[b]));
     reformed.push_back(B.times_reformed[b]);
   }
-  write_vtu(path, n, xyz.data(),
-            {{"radius", 1, e.radius.data()},
-             {"displacement", 3, disp.data()},
-             {"velocity", 3, vel.data()},
-             {"d2min", 1, f.d2min.data()},
-             {"d2min_affine", 1, f.d2min_affine.data()},
-             {"green_lagrange_strain", 9, f.green_strain.data()},
-             {"shear_strain", 1, f.shear_strain.data()},
-             {"volumetric_strain", 1, f.volumetric_strain.data()}},
+  std::vector<VtuField> point_fields = {{"radius", 1, e.radius.data()},
+                                        {"displacement", 3, disp.data()},
+                                        {"velocity", 3, vel.data()},
+                                        {"d2min", 1, f.d2min.data()},
+                                        {"d2min_affine", 1, f.d2min_affine.data()},
+                                        {"green_lagrange_strain", 9, f.green_strain.data()},
+                                        {"shear_strain", 1, f.shear_strain.data()},
+                                        {"volumetric_strain", 1, f.volumetric_strain.data()}};
+  std::vector<std::vector<double>> slip_storage;
+  for (const VtuField& field : slip_frame_fields(s, slip_storage)) point_fields.push_back(field);
+  write_vtu(path, n, xyz.data(), point_fields,
             {{"grain", 1, grain.data()}, {"coordination", 1, coordination.data()}}, lines.size() / 2,
             lines.data(), {{"normal_stress", 1, normal_stress.data()}, {"shear_stress", 1, shear_stress.data()}},
             {{"state", 1, state.data()}, {"times_reformed", 1, reformed.data()}});

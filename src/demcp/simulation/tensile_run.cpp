@@ -29,6 +29,7 @@
 #include "demcp/simulation/run_checks.hpp"
 #include "demcp/simulation/run_limits.hpp"
 #include "demcp/simulation/run_resume.hpp"
+#include "demcp/simulation/slip_outputs.hpp"
 #include "demcp/util/error.hpp"
 #include "demcp/util/output_files.hpp"
 #include "demcp/util/process.hpp"
@@ -497,6 +498,7 @@ RunOutcome run_loop(const Config& config, const RunOptions& opt, System& s, RunS
   j["fractured"] = fractured;
   j["stop_reason"] = stop_reason_name(*stop);
   j["final_strain"] = strains.back();
+  add_slip_summary(j, s, rig);
   j["bonds_broken_tension"] = s.counters.broken_tension;
   j["bonds_broken_shear"] = s.counters.broken_shear;
   j["bonds_reformed"] = s.counters.reformed;

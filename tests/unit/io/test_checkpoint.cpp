@@ -122,6 +122,19 @@ CheckpointData random_data(std::size_t n, std::size_t m, std::uint64_t seed) {
   d.counters = {r.bits(), r.bits(), r.bits(), r.bits(), r.bits()};
   d.config_hash = r.bits();
   d.rng_state = r.bits();
+  SlipState& sl = d.slip;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double angle = static_cast<double>(r.below(1u << 20)) * 1e-5;
+    sl.lattice.push_back(Eigen::AngleAxisd(angle, Vec3(1.0, static_cast<double>(k % 3), 2.0).normalized()).toRotationMatrix());
+    SlipVector xi, gamma;
+    for (int a = 0; a < slip_system_count; ++a) {
+      xi[a] = r.positive();
+      gamma[a] = r.any();
+    }
+    sl.crss.push_back(xi);
+    sl.gamma.push_back(gamma);
+  }
+  fill(sl.plastic_work, n, edge_any, [&] { return r.any(); });
   fill(d.loading_state, 23, edge_any, [&] { return r.any(); });
   for (int k = 0; k < 37; ++k) d.loading_ids.push_back(static_cast<std::uint32_t>(r.bits()));
   d.run_state_json = std::string("{\"peak_stress\": 1.5e9, \"phase\": \"tensile\", \"note\": \"\xc3\xa9\"}") +
@@ -160,12 +173,12 @@ std::string read_error(const fs::path& path) {
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // The format of checkpoint.hpp restated: header bytes and the sections with their element sizes.
-constexpr std::size_t header_bytes = 8 + 4 + 5 * 8 + 2 * 8 + 8 + 5 * 8 + 2 * 8 + 1 + 9 * 8;
+constexpr std::size_t header_bytes = 8 + 4 + 6 * 8 + 2 * 8 + 8 + 5 * 8 + 2 * 8 + 1 + 9 * 8;
 constexpr std::size_t periodic_flag_offset = header_bytes - 1 - 9 * 8;
 struct SectionSpec {
   const char* tag;
   std::size_t element_size;
-  char count;  // n elements, m bonds, s loading_state, i loading_ids, j run_state_json
+  char count;  // n elements, m bonds, l slip state, s loading_state, i loading_ids, j run_state_json
 };
 const std::vector<SectionSpec> sections = {
     {"EPOS", 24, 'n'}, {"EREF", 24, 'n'}, {"EVEL", 24, 'n'}, {"EOMG", 24, 'n'}, {"EFRC", 24, 'n'},
@@ -173,13 +186,15 @@ const std::vector<SectionSpec> sections = {
     {"EMOT", 1, 'n'},  {"BI__", 4, 'm'},  {"BJ__", 4, 'm'},  {"BIMG", 3, 'm'},  {"BGP0", 8, 'm'},
     {"BKN_", 8, 'm'},  {"BKS_", 8, 'm'},  {"BTEN", 8, 'm'},  {"BSHR", 8, 'm'},  {"BRST", 8, 'm'},
     {"BRFB", 24, 'm'}, {"BBRP", 24, 'm'}, {"BFS_", 24, 'm'}, {"BMT_", 8, 'm'},
-    {"BMB_", 24, 'm'}, {"BSLP", 24, 'm'}, {"BREF", 2, 'm'},  {"BSTA", 1, 'm'},  {"LDST", 8, 's'},
+    {"BMB_", 24, 'm'}, {"BSLP", 24, 'm'}, {"BREF", 2, 'm'},  {"BSTA", 1, 'm'},  {"SLAT", 72, 'l'},
+    {"SXI_", 96, 'l'}, {"SGAM", 96, 'l'}, {"SWRK", 8, 'l'},  {"LDST", 8, 's'},
     {"LDID", 4, 'i'},  {"RUNJ", 1, 'j'}};
 
 std::size_t count_of(const CheckpointData& d, char c) {
   switch (c) {
     case 'n': return d.elements.size();
     case 'm': return d.bonds.size();
+    case 'l': return d.slip.size();
     case 's': return d.loading_state.size();
     case 'i': return d.loading_ids.size();
     default: return d.run_state_json.size();
@@ -254,6 +269,10 @@ TEST_F(Checkpoint, RoundTripRestoresEveryBit) {
   EXPECT_TRUE(same_bytes(p.slip, q.slip));
   EXPECT_TRUE(same_bytes(p.times_reformed, q.times_reformed));
   EXPECT_TRUE(same_bytes(p.state, q.state));
+  EXPECT_TRUE(same_bytes(d.slip.lattice, r.slip.lattice));
+  EXPECT_TRUE(same_bytes(d.slip.crss, r.slip.crss));
+  EXPECT_TRUE(same_bytes(d.slip.gamma, r.slip.gamma));
+  EXPECT_TRUE(same_bytes(d.slip.plastic_work, r.slip.plastic_work));
   // The per-step outputs are not stored: sized for the next force evaluation, zero.
   EXPECT_EQ(q.force_j.size(), 3000u);
   EXPECT_EQ(q.torque_i.size(), 3000u);
@@ -292,11 +311,12 @@ TEST_F(Checkpoint, FileSizeFollowsTheFormatTable) {
   const CheckpointData d = random_data(1000, 3000, 11);
   const fs::path path = dir_ / "c.bin";
   write_checkpoint(path, d);
-  std::size_t per_element = 0, per_bond = 0, predicted = header_bytes + 4;
+  std::size_t per_element = 0, per_bond = 0, per_slip = 0, predicted = header_bytes + 4;
   for (const SectionSpec& s : sections) {
     predicted += 16 + s.element_size * count_of(d, s.count);
     per_element += s.count == 'n' ? s.element_size : 0;
     per_bond += s.count == 'm' ? s.element_size : 0;
+    per_slip += s.count == 'l' ? s.element_size : 0;
   }
   // The sizes the header comment documents, and the field types they come from.
   EXPECT_EQ(per_element, 6 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(std::int32_t) + sizeof(Motion));
@@ -304,7 +324,9 @@ TEST_F(Checkpoint, FileSizeFollowsTheFormatTable) {
   EXPECT_EQ(per_bond, 2 * sizeof(std::uint32_t) + sizeof(std::array<std::int8_t, 3>) + 7 * sizeof(double) +
                           5 * sizeof(Vec3) + sizeof(std::uint16_t) + sizeof(BondState));
   EXPECT_EQ(per_bond, 190u);
-  EXPECT_EQ(header_bytes + sections.size() * 16 + 4, 705u);
+  EXPECT_EQ(per_slip, sizeof(Mat3) + 2 * sizeof(SlipVector) + sizeof(double));
+  EXPECT_EQ(per_slip, 272u);
+  EXPECT_EQ(header_bytes + sections.size() * 16 + 4, 777u);
   EXPECT_EQ(fs::file_size(path), predicted);
 }
 
@@ -369,12 +391,12 @@ TEST_F(Checkpoint, OtherFormatVersionsAreRefusedNamingBoth) {
   const fs::path path = dir_ / "c.bin";
   write_checkpoint(path, random_data(10, 20, 19));
   std::string bytes = read_bytes(path);
-  patch<std::uint32_t>(bytes, 8, 4);
+  patch<std::uint32_t>(bytes, 8, 5);
   write_bytes(path, bytes);
   const std::string newer = read_error(path);
-  EXPECT_TRUE(contains(newer, "version 4")) << newer;
+  EXPECT_TRUE(contains(newer, "version 5")) << newer;
   EXPECT_TRUE(contains(newer, "newer")) << newer;
-  EXPECT_TRUE(contains(newer, "reads version 3")) << newer;
+  EXPECT_TRUE(contains(newer, "reads version 4")) << newer;
   EXPECT_TRUE(contains(newer, path.string())) << newer;
 
   patch<std::uint32_t>(bytes, 8, 0);
@@ -424,6 +446,10 @@ TEST_F(Checkpoint, InvalidContentBehindAValidChecksumIsRefused) {
                "periodic flag 2");
   expect_named(error_after([&](std::string& b) { std::memcpy(b.data() + section_data_offset(d, "EVEL") - 16, "EVXL", 4); }),
                "tag 'EVXL' where 'EVEL' belongs");
+  expect_named(error_after([&](std::string& b) { patch(b, section_data_offset(d, "SXI_") + 96 + 8, 0.0); }),
+               "element 1: crss");
+  expect_named(error_after([&](std::string& b) { patch(b, section_data_offset(d, "SLAT") + 72 * 3, 2.0); }),
+               "element 3: lattice is not a rotation");
 }
 
 // Header counts are checked against the file size before anything is allocated: a count of 2^62
@@ -432,7 +458,7 @@ TEST_F(Checkpoint, HugeCountsAreRefusedBeforeAllocating) {
   const fs::path path = dir_ / "c.bin";
   write_checkpoint(path, random_data(10, 20, 29));
   std::string bytes = read_bytes(path);
-  for (const std::size_t at : {12, 20, 28, 36, 44}) {
+  for (const std::size_t at : {12, 20, 28, 36, 44, 52}) {
     std::string b = bytes;
     patch<std::uint64_t>(b, at, std::uint64_t{1} << 62);
     reseal(b);

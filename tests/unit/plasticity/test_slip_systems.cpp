@@ -86,6 +86,14 @@ TEST(SlipSystems, SchmidFactorsOfTheStandardAxes) {
 TEST(SlipSystems, InteractionIsTheGramMatrixOfTheSymmetricSchmidTensors) {
   for (const Lattice l : lattices) {
     const SlipMatrix A = schmid_interaction(l);
+    const SchmidBasis M = schmid_basis(l);
+    const SlipSystems& sys = slip_systems(l);
+    for (int a = 0; a < slip_system_count; ++a)
+      for (int b = 0; b < slip_system_count; ++b) {
+        const Mat3 Pa = schmid_tensor(sys[a]), Pb = schmid_tensor(sys[b]);
+        EXPECT_NEAR(A(a, b), (0.5 * (Pa + Pa.transpose())).cwiseProduct(0.5 * (Pb + Pb.transpose())).sum(), 1e-15);
+      }
+    EXPECT_TRUE((M * M.transpose()).isApprox(Eigen::Matrix<double, 6, 6>(M * M.transpose()).transpose()));
     EXPECT_TRUE(A.isApprox(A.transpose(), 1e-15));
     for (int a = 0; a < slip_system_count; ++a) EXPECT_NEAR(A(a, a), 0.5, 1e-15);
     // Five independent deviatoric strain modes span the twelve systems: rank 5.

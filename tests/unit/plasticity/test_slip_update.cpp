@@ -25,14 +25,14 @@ SlipLaw law_with(double n, double gdot0) {
 // An element sheared at rate γ̇ on its system 0 alone (the other systems' A entries switched off):
 // τ̇ = μ(γ̇ − γ̇_p), steady state τ = ξ (γ̇/γ̇₀)^{1/n}.
 double steady_tau(const SlipLaw& law, double mu, double rate, double dt, int steps, double* max_tau) {
-  SlipMatrix A = SlipMatrix::Zero();
-  A(0, 0) = 0.5;
+  SchmidBasis A = SchmidBasis::Zero();
+  A(0, 0) = std::sqrt(0.5);  // sym P : sym P = ½ for system 0, the others switched off
   const SlipVector xi = SlipVector::Constant(law.crss);
   double tau = 0;
   *max_tau = 0;
   for (int k = 0; k < steps; ++k) {
-    SlipVector trial = SlipVector::Zero();
-    trial[0] = tau + mu * rate * dt;
+    Vec6 trial = Vec6::Zero();
+    trial[0] = (tau + mu * rate * dt) / std::sqrt(0.5);  // τ_0 = m_0 · σ
     const SlipStep st = slip_step(law, A, trial, xi, mu, dt);
     tau = st.tau[0];
     *max_tau = std::max(*max_tau, tau);
@@ -72,18 +72,20 @@ TEST(SlipUpdate, StableForAHugeOverstressAndBackwardEulerExact) {
   // to the stress whose rate gives exactly the slip taken, below the trial.
   const double mu = 40e9, dt = 1e-8;
   const SlipLaw law = law_with(50, 1e3);
+  const SchmidBasis M = schmid_basis(Lattice::fcc);
   const SlipMatrix A = schmid_interaction(Lattice::fcc);
   const SlipVector xi = SlipVector::Constant(law.crss);
   const SlipSystems& sys = slip_systems(Lattice::fcc);
   const Mat3 sigma = Vec3(0, 0, 1) * Vec3(0, 0, 1).transpose() * 2 * law.crss / 0.4082;
   SlipVector trial;
   for (int a = 0; a < slip_system_count; ++a) trial[a] = sys[a].s.dot(sigma * sys[a].n);
-  const SlipStep st = slip_step(law, A, trial, xi, mu, dt);
+  EXPECT_LT((trial - M.transpose() * mandel(sigma)).cwiseAbs().maxCoeff(), 1e-6);  // τ = m · σ
+  const SlipStep st = slip_step(law, M, mandel(sigma), xi, mu, dt);
   EXPECT_GT(st.iterations, 0);
   for (int a = 0; a < slip_system_count; ++a) {
     EXPECT_NEAR(st.dgamma[a], dt * slip_rate(law, st.tau[a], xi[a]), 1e-9 * st.dgamma.cwiseAbs().maxCoeff());
     EXPECT_GE(st.tau[a] * st.dgamma[a], 0.0);  // plastic work of each system
-    EXPECT_LE(std::abs(st.tau[a]), std::abs(trial[a]) + 1e-6);
+    EXPECT_LE(std::abs(st.tau[a]), std::abs(trial[a]) + 1e-3);
   }
   EXPECT_TRUE((st.tau - (trial - 2 * mu * A * st.dgamma)).cwiseAbs().maxCoeff() < 1e-6 * law.crss);
   // Eight equally stressed systems slip equally.
@@ -94,18 +96,21 @@ TEST(SlipUpdate, PlasticWorkNeverNegativeOnRandomStates) {
   // Random stresses of 40 MPa per component against ξ = 50 MPa: trial states up to about 2.5 ξ.
   std::mt19937_64 rng(7);
   std::normal_distribution<double> g(0, 1);
-  const SlipMatrix A = schmid_interaction(Lattice::bcc);
-  const SlipSystems& sys = slip_systems(Lattice::bcc);
+  const SchmidBasis M = schmid_basis(Lattice::bcc);
   for (int trial_no = 0; trial_no < 200; ++trial_no) {
     const SlipLaw law = law_with(trial_no % 2 ? 50 : 10, 1e2);
     Mat3 sigma;
     for (int k = 0; k < 9; ++k) sigma(k) = g(rng) * 40e6;
     sigma = 0.5 * (sigma + sigma.transpose());
-    SlipVector trial;
-    for (int a = 0; a < slip_system_count; ++a) trial[a] = sys[a].s.dot(sigma * sys[a].n);
-    const SlipStep st = slip_step(law, A, trial, SlipVector::Constant(law.crss), 40e9, 1e-7);
+    const SlipStep st = slip_step(law, M, mandel(sigma), SlipVector::Constant(law.crss), 40e9, 1e-7);
     EXPECT_GE(st.tau.dot(st.dgamma), 0.0);
     EXPECT_TRUE(st.dgamma.allFinite());
+    // Backward Euler solved: the end stress is the trial less the elastic relaxation of the slip.
+    const SlipVector tau_trial = M.transpose() * mandel(sigma);
+    EXPECT_LT((st.tau - (tau_trial - 2 * 40e9 * M.transpose() * (M * st.dgamma))).cwiseAbs().maxCoeff(), 1e-3 * law.crss);
+    // Slip relaxes the stress: |σ_trial|² = |σ|² + 4μ τ·Δγ + |2μ M Δγ|² ≥ |σ|².
+    const Vec6 end = mandel(sigma) - 2 * 40e9 * (M * st.dgamma);
+    EXPECT_LE(end.norm(), mandel(sigma).norm() * (1 + 1e-12));
   }
 }
 
