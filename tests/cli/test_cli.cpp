@@ -222,11 +222,15 @@ const std::string slip =
 
 TEST(Cli, ResumeWithSlipContinuesBitIdentically) {
   // The lattice, slip resistances, slips and plastic work travel in the checkpoint.
-  expect_resume_bit_identical("resume_slip", small_run + slip);
+  const fs::path d = expect_resume_bit_identical("resume_slip", small_run + slip);
+  const std::string summary = read(d / "parts" / "summary.json");
+  EXPECT_GT(summary_number(summary, "plastic_work_J"), 0) << summary;  // it did slip
+  EXPECT_NE(summary.find("\"gauge_orientation\""), std::string::npos);
 }
 
 TEST(Cli, SameBitsOnOneAndTwoThreadsWithSlip) {
-  expect_same_bits_on_one_and_two_threads("threads_slip", threads_run + slip);
+  const std::string summary = expect_same_bits_on_one_and_two_threads("threads_slip", threads_run + slip);
+  EXPECT_GT(summary_number(summary, "plastic_work_J"), 0) << summary;
 }
 
 TEST(Cli, ResumeWithRewiringContinuesBitIdentically) {
