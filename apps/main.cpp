@@ -154,6 +154,9 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", bench_opts.threads, threads_help)->check(CLI::NonNegativeNumber);
   bench->add_flag("--json", bench_json_out, "Print the figures as JSON");
   bench->add_flag("--manybody", bench_opts.manybody, "Add the local-strain many-body term (its cost against pair-only)");
+  std::string bench_plasticity = "bonds";
+  bench->add_option("--plasticity", bench_plasticity, "slip: also time plasticity.model slip against bonds (interleaved medians)")
+      ->check(CLI::IsMember({"bonds", "slip"}));
 
   CommonArgs elastic_args;
   TargetArgs elastic_target;
@@ -287,6 +290,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*bench) {
+      bench_opts.slip = bench_plasticity == "slip";
       const BenchResult r = run_bench(bench_opts);
       std::cout << (bench_json_out ? bench_json(r) : bench_text(r)) << "\n";
       return 0;

@@ -108,6 +108,39 @@ std::size_t system_bytes(const System& s) {
          held(s.manybody.omega) + held(s.manybody.dC);
 }
 
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Ten alternating rounds of steps/10 bonds steps and steps/10 slip steps (every system slipping: a
+// slip resistance of 1 MPa, far below the stresses of the pull), then the ratio of the medians of
+// their per-step times.
+double slip_cost_ratio(const BenchProblem& bonds_problem, int steps) {
+  BenchProblem a = bonds_problem, b = bonds_problem;
+  SlipModel& m = b.system.model.plasticity;
+  m.enabled = true;
+  m.law.crss = 1e6;
+  m.law.reference_rate = 2 * b.rig.velocity / b.rig.grip_gap0;
+  cpu::setup_slip(b.system);
+  const int per_round = std::max(1, steps / 10);
+  std::vector<double> bonds_s, slip_s;
+  for (int round = 0; round < 10; ++round)
+    for (BenchProblem* p : {&a, &b}) {
+      const auto t = std::chrono::steady_clock::now();
+      for (int k = 0; k < per_round; ++k) {
+        drive_grips(p->system, p->rig);
+        step(p->system, false);
+      }
+      (p == &a ? bonds_s : slip_s).push_back(seconds_since(t) / per_round);
+    }
+  return median(slip_s) / median(bonds_s);
+}
+
+}  // namespace
+
 BenchResult run_bench(const BenchOptions& opts) {
   threads::configure_threads(opts.threads);
   const auto t0 = std::chrono::steady_clock::now();
@@ -125,6 +158,7 @@ BenchResult run_bench(const BenchOptions& opts) {
   const double wall_s = seconds_since(t1);
 
   BenchResult r{};
+  if (opts.slip) r.slip_cost_ratio = slip_cost_ratio(p, opts.steps);
   r.elements = s.elements.size();
   r.bonds = s.bonds.size();
   r.steps = opts.steps;
@@ -147,7 +181,9 @@ std::string bench_json(const BenchResult& r) {
                             {"bytes_per_element", r.bytes_per_element},
                             {"setup_s", r.setup_s},
                             {"manybody", r.manybody}};
-  return j.dump();
+  nlohmann::json out = j;
+  if (r.slip_cost_ratio > 0) out["slip_cost_ratio"] = r.slip_cost_ratio;
+  return out.dump();
 }
 
 std::string bench_text(const BenchResult& r) {
@@ -158,6 +194,8 @@ std::string bench_text(const BenchResult& r) {
                      r.manybody ? "local_strain" : "none", r.setup_s, r.wall_s);
   out << fmt::format("bytes_per_element={:.1f}\n", r.bytes_per_element);
   out << fmt::format("particle_steps_per_s={:.6g}", r.particle_steps_per_s);
+  if (r.slip_cost_ratio > 0)
+    out << fmt::format("\nslip_cost_ratio={:.3f} (median slip step over median bonds step, interleaved)", r.slip_cost_ratio);
   return out.str();
 }
 

@@ -18,6 +18,7 @@ struct BenchOptions {
   int threads = 0;  // 0 = by the problem size (backend/threads.hpp)
   std::uint64_t seed = 1;
   bool manybody = false;  // add the local-strain term (Cu's ΔC): its cost relative to pair-only
+  bool slip = false;      // also time plasticity.model slip against bonds (--plasticity slip)
 };
 
 struct BenchResult {
@@ -28,6 +29,9 @@ struct BenchResult {
   double bytes_per_element;     // Σ capacity × element size over all System arrays, per element
   double setup_s;               // packing, carving, bonding, grips, first force evaluation (s)
   bool manybody;
+  // With slip: the median time of a slip step over that of a bonds step, the two models' steps
+  // timed in alternating rounds on the same problem (so that a machine's load falls on both); else 0.
+  double slip_cost_ratio = 0;
 };
 
 // The standard problem, ready to step: elements in Morton order, bonds made, grips moving, forces
