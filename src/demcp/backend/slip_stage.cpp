@@ -77,6 +77,9 @@ void setup_slip(System& s) {
   const double scale = s.cell.periodic ? s.cell.volume() / solid : 1.0 / s.model.manybody.solid_fraction;
   for (double& v : D.volume) v *= scale;
   D.dLp.assign(n, Mat3::Zero());
+  D.stress_v.assign(n, Mat3::Zero());
+  D.shear.assign(n, 0.0);
+  D.spin.assign(n, Vec3::Zero());
   SlipState& st = s.slip_state;
   if (st.size() == n) return;  // resumed: the checkpoint's state
   st.lattice.resize(n);
@@ -94,25 +97,50 @@ void slip_stage(System& s) {
   const SlipSystems& systems = slip_systems(m.lattice);
   SlipData& D = s.slip;
   SlipState& st = s.slip_state;
+  const BondAdjacency& adj = s.adjacency;
+  const Bonds& Bc = s.bonds;
   const double dt = s.dt;
+  const double beta = m.nonlocal_fraction;
   const auto n = static_cast<std::ptrdiff_t>(s.elements.size());
+  // Pass 1: each element's own stress (times its volume), shear modulus and spin.
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
     const auto el = static_cast<std::size_t>(ei);
     const Neighbourhood nb = gather_neighbourhood(s, el);
-    const double volume = D.volume[el];
-    const Mat3 sigma = (0.5 / volume) * (nb.stress_v + nb.stress_v.transpose());
+    D.stress_v[el] = 0.5 * (nb.stress_v + nb.stress_v.transpose());
+    D.shear[el] = nb.shear_v / D.volume[el];
+    D.spin[el] = dt * axial_vector(best_fit_velocity_gradient(nb.dv_x, nb.x_x));
+  }
+  // Pass 2: the stress resolved on the slip systems, (1 − β) the element's own + β that of the element
+  // and its bonded neighbours together (Σ σV / Σ V), β = plasticity.nonlocal_fraction. One element's
+  // Love–Weber stress follows its few force chains and scatters by tens of per cent under a uniform
+  // strain; its neighbourhood's is nearer the material's. The own part keeps slip seeing a zig-zag
+  // mode of neighbouring elements, which the neighbourhood mean is blind to (with β = 1 it grew until
+  // a single crystal run blew up, docs/crystal_plasticity.md).
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
+    const auto el = static_cast<std::size_t>(ei);
+    Mat3 stress_v = D.stress_v[el];
+    double volume = D.volume[el];
+    for (std::uint32_t k = adj.offset[el]; k < adj.offset[el + 1]; ++k) {
+      const std::uint32_t entry = adj.entries[k];
+      const std::uint32_t b = entry >> 1;
+      if (Bc.state[b] != BondState::intact) continue;
+      const std::uint32_t other = (entry & 1u) ? Bc.i[b] : Bc.j[b];
+      stress_v += D.stress_v[other];
+      volume += D.volume[other];
+    }
+    const Mat3 sigma = (1 - beta) * D.stress_v[el] / D.volume[el] + beta * stress_v / volume;
     const Mat3& g = st.lattice[el];
     const Mat3 sigma_c = g * sigma * g.transpose();  // in the lattice frame
-    const SlipStep step = slip_step(m.law, D.basis, mandel(sigma_c), st.crss[el], nb.shear_v / volume, dt);
+    const SlipStep step = slip_step(m.law, D.basis, mandel(sigma_c), st.crss[el], D.shear[el], dt);
     harden(m.law, D.hardening, step.dgamma, st.crss[el]);
     st.gamma[el] += step.dgamma;
-    st.plastic_work[el] += volume * step.tau.dot(step.dgamma);
+    st.plastic_work[el] += D.volume[el] * step.tau.dot(step.dgamma);
     const Mat3 dLp = g.transpose() * plastic_increment(systems, step.dgamma) * g;
     D.dLp[el] = dLp;
     // The neighbourhood's spin over the step less the plastic spin turns the lattice.
-    const Mat3 L = best_fit_velocity_gradient(nb.dv_x, nb.x_x);
-    st.lattice[el] = rotate_lattice(g, dt * axial_vector(L), dLp);
+    st.lattice[el] = rotate_lattice(g, D.spin[el], dLp);
   }
   carry_bond_references(s);
 }

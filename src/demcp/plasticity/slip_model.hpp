@@ -11,6 +11,7 @@ struct SlipModel {
   Lattice lattice = Lattice::fcc;
   SlipLaw law;
   double latent_ratio = 1.4;  // q of the hardening matrix
+  double nonlocal_fraction = 0.8;  // β: share of the neighbourhood's stress in the resolved stress
 };
 
 // Derived data and scratch of the slip stage, sized at set-up (no allocation in the step).
@@ -19,6 +20,9 @@ struct SlipData {
   SlipMatrix hardening;         // hardening_matrix of the lattice
   std::vector<double> volume;   // per element: its volume V_e (m³)
   std::vector<Mat3> dLp;        // per element: ΔL_p of the last step, sample frame
+  std::vector<Mat3> stress_v;   // per element, scratch: its bonds' Love–Weber stress × V_e (N m)
+  std::vector<double> shear;    // per element, scratch: effective shear modulus μ_e (Pa)
+  std::vector<Vec3> spin;       // per element, scratch: its neighbourhood's spin over the step (rad)
 };
 
 }  // namespace demcp

@@ -164,6 +164,7 @@ Model model_from_config(const Config& c) {
   p.law.rate_exponent = c.get_real("plasticity.rate_exponent");
   p.law.reference_rate = c.get_real("plasticity.reference_rate");
   p.latent_ratio = c.get_real("plasticity.latent_ratio");
+  p.nonlocal_fraction = c.get_real("plasticity.nonlocal_fraction");
   if (p.enabled && !c.is_set_by_user("bonds.break_in_shear")) b.rules.break_in_shear = false;
   return m;
 }

@@ -208,5 +208,17 @@ TEST(VoigtRotation, PreservesStrainEnergy) {
   }
 }
 
+TEST(Orientation, QuaternionOfAMatrixInvertsSampleToCrystal) {
+  // The lattice of a slipping element is kept as its matrix g; its quaternion for the frames is
+  // the DAMASK one (w >= 0) of the same orientation.
+  for (int i = 0; i < 50; ++i) {
+    const Quat q = random_orientation(17, i);
+    const Quat back = orientation_of(sample_to_crystal(q));
+    EXPECT_GE(back.w(), 0.0);
+    const Quat qp = q.w() < 0 ? Quat(-q.w(), -q.x(), -q.y(), -q.z()) : q;
+    EXPECT_NEAR((back.coeffs() - qp.coeffs()).norm(), 0.0, 1e-12) << i;
+  }
+}
+
 }  // namespace
 }  // namespace demcp
