@@ -68,6 +68,7 @@ int run(const RunArgs& r) {
 }
 
 struct BenchArgs {
+  std::string plasticity = "bonds";
   CommonArgs common;
   BenchOptions options;
   bool json = false;
@@ -106,7 +107,12 @@ Command add_bench_command(CLI::App& app) {
   cmd->add_option("--steps", b->options.steps, "Timed steps (default 200)")->check(CLI::PositiveNumber);
   cmd->add_flag("--json", b->json, "Print the figures as JSON");
   cmd->add_flag("--manybody", b->options.manybody, "Add the local-strain many-body term (its cost against pair-only)");
-  return {cmd, [b] { return bench(*b); }};
+  cmd->add_option("--plasticity", b->plasticity, "slip: also time plasticity.model slip against bonds (interleaved medians)")
+      ->check(CLI::IsMember({"bonds", "slip"}));
+  return {cmd, [b] {
+            b->options.slip = b->plasticity == "slip";
+            return bench(*b);
+          }};
 }
 
 }  // namespace demcp::cli

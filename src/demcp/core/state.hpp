@@ -7,6 +7,7 @@
 #include "demcp/core/bonds.hpp"
 #include "demcp/core/cell.hpp"
 #include "demcp/core/elements.hpp"
+#include "demcp/core/slip_state.hpp"
 
 namespace demcp {
 
@@ -18,6 +19,7 @@ struct State {
   double time = 0;
   std::uint64_t step = 0;
   BondCounters counters;
+  SlipState slip_state;  // per element, when plasticity.model is slip; empty otherwise
 };
 
 }  // namespace demcp

@@ -42,4 +42,19 @@ DirectionLaw direction_law_from_config(const Config& c, const std::string& prefi
   return make_spheroid_law(d);
 }
 
+SlipModel slip_model_from_config(const Config& c) {
+  SlipModel p;
+  p.enabled = c.get_string("plasticity.model") == "slip";
+  p.lattice = c.get_string("plasticity.lattice") == "bcc" ? Lattice::bcc : Lattice::fcc;
+  p.law.crss = c.get_real("plasticity.crss");
+  p.law.saturation_crss = c.get_real("plasticity.saturation_crss");
+  p.law.hardening_modulus = c.get_real("plasticity.hardening_modulus");
+  p.law.hardening_exponent = c.get_real("plasticity.hardening_exponent");
+  p.law.rate_exponent = c.get_real("plasticity.rate_exponent");
+  p.law.reference_rate = c.get_real("plasticity.reference_rate");
+  p.latent_ratio = c.get_real("plasticity.latent_ratio");
+  p.nonlocal_fraction = c.get_real("plasticity.nonlocal_fraction");
+  return p;
+}
+
 }  // namespace demcp

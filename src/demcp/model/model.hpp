@@ -11,6 +11,7 @@
 #include "demcp/config/defaults.hpp"
 #include "demcp/core/math.hpp"
 #include "demcp/crystal/direction_stiffness.hpp"
+#include "demcp/plasticity/slip_model.hpp"
 
 namespace demcp {
 
@@ -93,6 +94,9 @@ struct ManyBodyModel {
 // The direction law of `prefix` ("anisotropy.normal" or "anisotropy.shear") under anisotropy.type.
 DirectionLaw direction_law_from_config(const Config& c, const std::string& prefix);
 
+// The plasticity.* keys of `c` (plasticity.model slip, or off).
+SlipModel slip_model_from_config(const Config& c);
+
 struct Model {
   // A bond between two grains: the mean of both grains' direction factors (docs/model.md §4), or the
   // factors of the grain of the element whose centre is nearer the bond's contact point.
@@ -107,6 +111,7 @@ struct Model {
   DampingModel damping;
   ContactModel contact;
   ManyBodyModel manybody;
+  SlipModel plasticity = slip_model_from_config(table_defaults());  // crystal plasticity on slip systems, or off
   // Direction factors of k̄n and k̄s in the crystal frame (docs/model.md §4).
   DirectionLaw normal_law = direction_law_from_config(table_defaults(), "anisotropy.normal");
   DirectionLaw shear_law = direction_law_from_config(table_defaults(), "anisotropy.shear");

@@ -92,6 +92,7 @@ struct System : State {
   ContactList contacts;
   BondEventScratch bond_events;
   RewiringScratch rewiring;
+  SlipData slip;  // the slip stage's derived data and scratch (plasticity.model slip)
 };
 
 }  // namespace demcp

@@ -122,6 +122,8 @@ Model model_from_config(const Config& c) {
   m.shear_law = direction_law_from_config(c, "anisotropy.shear");
   m.boundary_bonds = Model::boundary_bonds_rule(c.get_string("grains.boundary_bonds"));
   m.density = c.get_real("material.density");
+  m.plasticity = slip_model_from_config(c);
+  if (m.plasticity.enabled && !c.is_set_by_user("bonds.break_in_shear")) b.rules.break_in_shear = false;
   return m;
 }
 
@@ -303,6 +305,7 @@ Assembly build_assembly(const Config& c) {
     throw InputError("key 'bonds.gap_tolerance': no bonds were formed; increase it or check the packing");
   for (std::size_t k = 0; k < e.size(); ++k) e.x_ref[k] = e.x[k];
   backend::refresh_manybody(s);  // reference vectors of the many-body term: the assembled geometry
+  backend::setup_slip(s);        // each element's lattice from its grain (plasticity.model slip)
   a.critical_dt = critical_timestep(s);
   const double dt_user = c.get_real("dynamics.timestep");
   const double safety = c.get_real("dynamics.safety_factor");

@@ -6,6 +6,7 @@
 
 #include "demcp/io/json_summary.hpp"
 #include "demcp/simulation/assembly.hpp"
+#include "demcp/simulation/slip_outputs.hpp"
 
 namespace demcp {
 
@@ -41,6 +42,7 @@ nlohmann::json run_summary(const SummaryInputs& in) {
   j["fractured"] = in.fractured;
   j["stop_reason"] = stop_reason_name(in.stop);
   j["final_strain"] = in.curve.back().strain;
+  add_slip_summary(j, s, in.st.rig);
   j["bonds_broken_tension"] = s.counters.broken_tension;
   j["bonds_broken_shear"] = s.counters.broken_shear;
   j["bonds_reformed"] = s.counters.reformed;

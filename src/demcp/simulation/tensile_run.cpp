@@ -18,6 +18,7 @@
 #include "demcp/simulation/run_resume.hpp"
 #include "demcp/simulation/run_state.hpp"
 #include "demcp/simulation/tensile_simulation.hpp"
+#include "demcp/simulation/slip_outputs.hpp"
 #include "demcp/util/error.hpp"
 #include "demcp/util/output_files.hpp"
 
@@ -47,6 +48,12 @@ RunChecks make_checks(const Config& c, const System& s, const RunState& st) {
 RunOutcome run_to_end(TensileSimulation& sim) {
   sim.driver().step(std::numeric_limits<std::uint64_t>::max());
   return sim.driver().finish();
+}
+
+// plasticity.reference_rate 0: γ̇₀ is the grips' nominal strain rate (docs/crystal_plasticity.md).
+void set_reference_rate(System& s, const TensileRig& rig) {
+  SlipLaw& law = s.model.plasticity.law;
+  if (s.model.plasticity.enabled && law.reference_rate == 0) law.reference_rate = 2 * rig.velocity / rig.grip_gap0;
 }
 
 }  // namespace
@@ -89,6 +96,7 @@ std::unique_ptr<TensileSimulation> TensileSimulation::start(const Config& config
   st.lateral = lateral_gauge(s, st.rig, a.geometry.shape != SpecimenShape::box);
   st.floaters_removed = a.floaters_removed;
   st.critical_dt = a.critical_dt;
+  set_reference_rate(s, st.rig);
   evaluate_forces(s, true);
   // Viscous damping is integrated explicitly: the mid-step velocity is scaled by 1 - c dt per step,
   // which grows without bound from c dt = 2 on, whatever the bonds; below it their stiffness narrows
@@ -152,6 +160,7 @@ std::unique_ptr<TensileSimulation> TensileSimulation::resume(const fs::path& dir
   st.unloading = unload_schedule(config);
   restore_run_state(d, latest->string(), st, s);
   st.lateral = lateral_gauge(s, st.rig, config.get_string("specimen.shape") != "box");
+  set_reference_rate(s, st.rig);
   const std::int64_t max_steps = opt.max_steps > 0 ? opt.max_steps : st.max_steps;
   if (max_steps <= 0)
     throw InputError("--resume " + dir.string() + ": the run has no step limit of its own (" +
@@ -175,6 +184,9 @@ std::unique_ptr<TensileSimulation> TensileSimulation::resume(const fs::path& dir
   const double dt0 = initial_timestep(config, st.critical_dt);  // as build_assembly set it
   s.dt_fraction = dt0 > st.critical_dt ? 0.0 : dt0 / st.critical_dt;
   build_adjacency(s);
+  if (s.model.plasticity.enabled && s.slip_state.size() != s.elements.size())
+    throw InputError(source + ": it has no slip state for plasticity.model slip");
+  backend::setup_slip(s);
   RunOptions o = opt;
   o.out_dir = dir;
   sim->checks_.emplace(make_checks(config, s, st));
