@@ -17,6 +17,13 @@ set(DEMCP_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined 
 # 8 lanes, AVX2 4); x86-64-v3 (AVX2 and FMA) for a binary that runs on any recent x86-64.
 set(DEMCP_ARCH "native" CACHE STRING "Target instruction set (-march): native, x86-64-v3, x86-64-v4, ...")
 option(DEMCP_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+option(DEMCP_PYTHON_MODULE "Build the Python module demcp (pybind11)" ON)
+if(DEMCP_PYTHON_MODULE)
+  # The static libraries end up in the module, a shared object. Without semantic interposition the
+  # compiler inlines as it does without -fPIC, so the library runs as fast.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -31,6 +38,9 @@ include(cmake/warnings.cmake)
 
 add_subdirectory(src)
 add_subdirectory(apps)
+if(DEMCP_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
 if(DEMCP_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -59,7 +59,8 @@ std::string allowed(const ParamSpec& spec) {
 }
 
 [[noreturn]] void fail(const Origin& origin, const std::string& key, const std::string& what) {
-  throw InputError(fmt::format("{}: key '{}': {}", origin.where(), key, what));
+  throw InputError(fmt::format("{}: key '{}': {}", origin.where(), key, what),
+                   {key, origin.source, origin.line, origin.column});
 }
 
 [[noreturn]] void reject(const ParamSpec& spec, const Origin& origin, const std::string& what) {
@@ -331,7 +332,7 @@ void Config::require(bool ok, const std::string& key, const std::string& message
   const Entry& e = entry(key);
   if (e.user_set) fail(e.origin, key, message);
   throw InputError(
-      fmt::format("key '{}' (not set, default {}): {}", key, e.spec->default_value, message));
+      fmt::format("key '{}' (not set, default {}): {}", key, e.spec->default_value, message), {.key = key});
 }
 
 namespace detail {
@@ -344,7 +345,8 @@ class ConfigReader {
   // `included_from` is where the `base:` key naming this file was written (empty for the top).
   void read_file(const std::string& path, const Origin& included_from) {
     const auto refuse = [&](const std::string& what) {
-      if (included_from.source.empty()) throw InputError(fmt::format("cannot open '{}': {}", path, what));
+      if (included_from.source.empty())
+        throw InputError(fmt::format("cannot open '{}': {}", path, what), {.source = path});
       fail(included_from, "base",
            fmt::format("cannot open '{}': {}; allowed: a YAML file relative to this file", path, what));
     };
@@ -370,26 +372,31 @@ class ConfigReader {
       if (const int line = second_document_line(text.str()); line > 0) {
         throw InputError(fmt::format("{}: a second YAML document (after '---'); allowed: one document "
                                      "per config file (base: combines files)",
-                                     Origin{path, line, 1}.where()));
+                                     Origin{path, line, 1}.where()),
+                         {.source = path, .line = line, .column = 1});
       }
       root = YAML::Load(text.str());
     } catch (const YAML::Exception& e) {
-      if (e.mark.is_null()) throw InputError(fmt::format("{}: YAML syntax error: {}", path, e.msg));
-      throw InputError(fmt::format("{}: YAML syntax error: {}", origin_of(path, e.mark).where(),
-                                   e.msg));
+      if (e.mark.is_null()) throw InputError(fmt::format("{}: YAML syntax error: {}", path, e.msg), {.source = path});
+      const Origin at = origin_of(path, e.mark);
+      throw InputError(fmt::format("{}: YAML syntax error: {}", at.where(), e.msg),
+                       {.source = path, .line = at.line, .column = at.column});
     }
     if (root.IsNull()) {
       // Empty, or comments alone: all defaults. Text that YAML reads as nothing (yaml-cpp 0.7 reads
       // ",t" so) is no config.
       if (const int line = first_content_line(text.str()); line > 0) {
         throw InputError(fmt::format("{}: no map of keys here (YAML reads the file as empty)",
-                                     Origin{path, line, 1}.where()));
+                                     Origin{path, line, 1}.where()),
+                         {.source = path, .line = line, .column = 1});
       }
       return;
     }
     if (!root.IsMap()) {
-      throw InputError(fmt::format("{}: {} where a map of keys is expected at the top level",
-                                   origin_of(path, root.Mark()).where(), describe(root)));
+      const Origin at = origin_of(path, root.Mark());
+      throw InputError(fmt::format("{}: {} where a map of keys is expected at the top level", at.where(),
+                                   describe(root)),
+                       {.source = path, .line = at.line, .column = at.column});
     }
 
     const auto canonical = std::filesystem::weakly_canonical(path);
@@ -431,7 +438,8 @@ class ConfigReader {
       const Origin origin = origin_of(path, it->first.Mark());
       if (!it->first.IsScalar()) {
         throw InputError(fmt::format("{}: {} where a key name is expected", origin.where(),
-                                     describe(it->first)));
+                                     describe(it->first)),
+                         {.source = origin.source, .line = origin.line, .column = origin.column});
       }
       const std::string& name = it->first.Scalar();
       if (const auto [first, added] = names.emplace(name, origin.line); !added) {
@@ -478,7 +486,8 @@ void apply_override(Config& config, const std::string& assignment) {
   const auto equals = assignment.find('=');
   if (equals == std::string::npos) {
     throw InputError(fmt::format("{}: expected KEY=VALUE, e.g. --set loading.velocity=0.05",
-                                 origin.where()));
+                                 origin.where()),
+                     {.source = origin.source});
   }
   config.set(std::string(trim(std::string_view(assignment).substr(0, equals))),
              assignment.substr(equals + 1), origin);

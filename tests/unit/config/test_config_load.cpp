@@ -54,6 +54,37 @@ TEST_F(ConfigFiles, DefaultsAreFilledIn) {
   EXPECT_EQ(config.origin("seed").where(), "default");
 }
 
+// The location travels with the error as data too (the Python module's ConfigError attributes),
+// and agrees with the message.
+TEST_F(ConfigFiles, ErrorCarriesTheLocationItNames) {
+  const std::string path = write("c.yaml", "bonds:\n  modulus: -3\n");
+  try {
+    load_config(path, {});
+    FAIL() << "a negative modulus was accepted";
+  } catch (const InputError& e) {
+    expect_points_at(e.what(), path, 2, 3, "bonds.modulus");
+    EXPECT_EQ(e.location().key, "bonds.modulus");
+    EXPECT_EQ(e.location().source, path);
+    EXPECT_EQ(e.location().line, 2);
+    EXPECT_EQ(e.location().column, 3);
+  }
+  try {
+    default_config({"loading.velocity=fast"});
+    FAIL() << "a word was accepted as a velocity";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.location().key, "loading.velocity");
+    EXPECT_EQ(e.location().source, "--set loading.velocity=fast");
+    EXPECT_EQ(e.location().line, 0);
+  }
+  try {
+    load_config(write("s.yaml", "bonds: [1,\n"), {});
+    FAIL() << "broken YAML was accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(e.location().key.empty());
+    EXPECT_GT(e.location().line, 0);
+  }
+}
+
 TEST_F(ConfigFiles, EmptyFileGivesTheDefaults) {
   const Config config = load_config(write("c.yaml", "# nothing set\n"), {});
   EXPECT_EQ(config_hash(config), config_hash(default_config({})));
