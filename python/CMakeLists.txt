@@ -5,7 +5,7 @@
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
-pybind11_add_module(demcp_python MODULE NO_EXTRAS bindings/module.cpp bindings/config.cpp bindings/tools.cpp)
+pybind11_add_module(demcp_python MODULE NO_EXTRAS bindings/module.cpp bindings/config.cpp bindings/tools.cpp bindings/simulation.cpp)
 target_link_libraries(demcp_python PRIVATE demcp_lib)
 demcp_target_options(demcp_python)
 set(package_dir ${CMAKE_BINARY_DIR}/python/demcp)

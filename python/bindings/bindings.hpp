@@ -15,6 +15,7 @@ namespace py = pybind11;
 
 void bind_config(py::module_& m);      // Config, load_config, default_config
 void bind_tools(py::module_& m);       // elastic, fit, bench
+void bind_simulation(py::module_& m);  // Simulation and its array views
 
 // A Python dict of overrides {"loading.velocity": 0.5, ...} as the command line's --set arguments
 // ("loading.velocity=0.5"), so errors name them as the command line does.

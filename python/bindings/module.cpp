@@ -62,4 +62,5 @@ PYBIND11_MODULE(_core, m) {
   });
   python::bind_config(m);
   python::bind_tools(m);
+  python::bind_simulation(m);
 }

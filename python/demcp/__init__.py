@@ -28,6 +28,7 @@ class NumericalError(RuntimeError):
 
 from ._core import (  # noqa: E402  (the exceptions above are what _core raises)
     Config,
+    Simulation,
     bench,
     default_config,
     elastic,
@@ -37,5 +38,5 @@ from ._core import (  # noqa: E402  (the exceptions above are what _core raises)
 )
 
 __version__ = version()
-__all__ = ["Config", "ConfigError", "NumericalError", "bench", "default_config", "elastic", "fit",
+__all__ = ["Config", "ConfigError", "NumericalError", "Simulation", "bench", "default_config", "elastic", "fit",
            "load_config", "__version__"]

@@ -87,12 +87,15 @@ TensileDriver::TensileDriver(const Config& config, const RunOptions& opt, System
       limit_given_(opt.max_steps > 0 || config.get_int("loading.max_steps") > 0),
       hash_(config_hash(config)),
       threads_(threads::current_threads()),
-      checkpoints_(opt.out_dir / "checkpoint", static_cast<std::size_t>(config.get_int("checkpoint.keep"))),
-      csv_(open_csv(opt, s, resumed != nullptr, record_every_)),
-      series_(config.get_bool("output.vtk") ? open_series(opt, s, resumed != nullptr, vtk_every_) : std::nullopt),
+      series_(opt.writes_files() && config.get_bool("output.vtk") ? open_series(opt, s, resumed != nullptr, vtk_every_)
+                                                                  : std::nullopt),
       progress_(static_cast<double>(s.elements.size()), stdout_is_terminal(), opt.quiet, std::cout),
       t_start_(std::chrono::steady_clock::now()),
       step0_(s.step) {
+  if (opt.writes_files()) {
+    checkpoints_.emplace(opt.out_dir / "checkpoint", static_cast<std::size_t>(config.get_int("checkpoint.keep")));
+    csv_.emplace(open_csv(opt, s, resumed != nullptr, record_every_));
+  }
   if (resumed) {
     curve_ = resumed->rows;
     for (const StressStrainRow& r : curve_) peak_ = std::max(peak_, r.stress_Pa);
@@ -130,7 +133,7 @@ TensileReading TensileDriver::write_record() {
                             .kinetic_energy_free_J = cpu::free_kinetic_energy(s),
                             .lateral_strain = lateral_strain(s, st_.lateral)};
   const StressStrainValues values = values_of(row);
-  csv_.row(values.data());
+  if (csv_) csv_->row(values.data());
   if (s.step % static_cast<std::uint64_t>(record_every_) == 0) st_.csv_digest.add(values);
   checks_.at_record(s, ratio, std::cerr);
   checks_.check_bounds(s, r.strain * rig.gauge0, r.grip_strain * rig.grip_gap0, rig.grip_gap0);
@@ -146,9 +149,16 @@ void TensileDriver::write_vtk_frame() {
   series_->append(static_cast<std::int64_t>(s_.step), s_.time);
 }
 
-void TensileDriver::checkpoint() {
-  checkpoints_.write(s_.step, capture(s_, st_, checks_, hash_));
+std::filesystem::path TensileDriver::checkpoint() {
+  if (!checkpoints_) throw InputError("checkpoint: the run has no output folder to write it to (give one: out=...)");
+  const std::filesystem::path written = checkpoints_->write(s_.step, capture(s_, st_, checks_, hash_));
   checkpoint_step_ = s_.step;
+  return written;
+}
+
+void TensileDriver::limit_steps(std::int64_t max_steps) {
+  max_steps_ = max_steps;
+  limit_given_ = true;
 }
 
 bool TensileDriver::done() const { return stop_.has_value() || static_cast<std::int64_t>(s_.step) >= max_steps_; }
@@ -183,7 +193,8 @@ bool TensileDriver::advance() {
     st_.unloading.at_record(last_, curve_.size() - 1, s.time, st_.rig);
   }
   if (vtk_every_ > 0 && s.step % static_cast<std::uint64_t>(vtk_every_) == 0) write_vtk_frame();
-  if (checkpoint_every_ > 0 && s.step % static_cast<std::uint64_t>(checkpoint_every_) == 0) checkpoint();
+  if (checkpoints_ && checkpoint_every_ > 0 && s.step % static_cast<std::uint64_t>(checkpoint_every_) == 0)
+    checkpoint();
   if (s.step % static_cast<std::uint64_t>(progress_every_) == 0) {
     if (!on_record) check_finite(s);
     const double fraction = std::max(std::max(last_.strain, last_.grip_strain) / max_strain_,
@@ -231,7 +242,7 @@ RunOutcome TensileDriver::finish() {
   if (*stop_ != StopReason::step_limit) st_.finished = *stop_;
   // The checkpoint before the last record: a record off the schedule must not enter the state a
   // resume continues from (the uninterrupted run has no record there).
-  if (checkpoint_step_ != s_.step || st_.finished) checkpoint();
+  if (checkpoints_ && (checkpoint_step_ != s_.step || st_.finished)) checkpoint();
   if (s_.step % static_cast<std::uint64_t>(record_every_) != 0) last_ = write_record();
   if (vtk_every_ == 0 || s_.step % static_cast<std::uint64_t>(vtk_every_) != 0) write_vtk_frame();
   if (*stop_ == StopReason::step_budget) {
@@ -250,8 +261,10 @@ RunOutcome TensileDriver::finish() {
                                         .loop_wall_s = loop_s, .steps_per_s = steps_per_s, .threads = threads_});
   if (const auto note = timestep_lowered_note(config_, s_, st_); note && !opt_.quiet)
     std::cerr << "demcp: warning: " << *note << "\n";
-  write_json_atomically(opt_.out_dir / "summary.json", j);
-  if (config_.get_bool("output.plot")) plot_stress_strain(config_, opt_.out_dir, opt_.quiet, std::cout);
+  if (opt_.writes_files()) {
+    write_json_atomically(opt_.out_dir / "summary.json", j);
+    if (config_.get_bool("output.plot")) plot_stress_strain(config_, opt_.out_dir, opt_.quiet, std::cout);
+  }
   if (!opt_.quiet) log_run_end(std::cout, s_, wall, steps_per_s, fractured_, *stop_, max_steps_, m);
   return {s_.step, wall, fractured_, stop_reason_name(*stop_)};
 }

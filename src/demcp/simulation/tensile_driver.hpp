@@ -37,8 +37,13 @@ class TensileDriver {
 
   // The latest row of stress_strain.csv.
   const StressStrainRow& record() const { return curve_.back(); }
-  // Writes a checkpoint of the current step into the rotation.
-  void checkpoint();
+  // Writes a checkpoint of the current step into the rotation and returns its path; throws
+  // InputError for a run without an output folder.
+  std::filesystem::path checkpoint();
+  // The run's step limit from now on: the step number it stops at, as --max-steps sets it.
+  void limit_steps(std::int64_t max_steps);
+  // Every row of stress_strain.csv so far.
+  const std::vector<StressStrainRow>& curve() const { return curve_; }
   // summary.json's figures as they stand now.
   nlohmann::json summary() const;
 
@@ -64,8 +69,8 @@ class TensileDriver {
   bool limit_given_;  // a limit the user gave ends the run as asked; the run's own budget running out does not
   std::uint64_t hash_;
   int threads_;
-  CheckpointRotation checkpoints_;
-  CsvWriter csv_;
+  std::optional<CheckpointRotation> checkpoints_;  // these two: none without an output folder
+  std::optional<CsvWriter> csv_;
   std::optional<PvdSeries> series_;
   std::vector<StressStrainRow> curve_;
   double peak_ = 0;

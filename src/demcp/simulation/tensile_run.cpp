@@ -120,8 +120,10 @@ std::unique_ptr<TensileSimulation> TensileSimulation::start(const Config& config
     st.max_steps = budget.steps;
   }
   RunOptions o = opt;
-  o.out_dir = claim_output_folder(opt.out_dir, "config.yaml", opt.numbered_out_dir);
-  write_file_atomically(o.out_dir / "config.yaml", to_yaml(config));
+  if (opt.writes_files()) {
+    o.out_dir = claim_output_folder(opt.out_dir, "config.yaml", opt.numbered_out_dir);
+    write_file_atomically(o.out_dir / "config.yaml", to_yaml(config));
+  }
   if (a.timestep_above_critical)
     std::cerr << "demcp: warning: dynamics.timestep " << s.dt << " s is above the critical time step "
               << st.critical_dt << " s (allowed by dynamics.allow_unstable_timestep); expect a blow-up\n";

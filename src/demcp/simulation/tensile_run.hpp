@@ -13,6 +13,8 @@
 namespace demcp {
 
 struct RunOptions {
+  // Empty: the run writes no file and keeps its record in memory (the Python module without `out`);
+  // it cannot be checkpointed then.
   std::filesystem::path out_dir;
   // out_dir is results/<name>: when another run holds it, the run goes to <out_dir>-2, -3, ...
   bool numbered_out_dir = false;
@@ -25,6 +27,8 @@ struct RunOptions {
   // Called with the step number at every progress point (output.progress_every), after that step's
   // outputs are written: lets a caller watch a run (the soak test samples memory here).
   std::function<void(std::uint64_t)> on_progress;
+
+  bool writes_files() const { return !out_dir.empty(); }
 };
 
 struct RunOutcome {
