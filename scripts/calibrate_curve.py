@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Fit bond and hardening parameters of a demcp config to a target stress-strain curve.
 
-Each trial is one `demcp run BASE --set KEY=VALUE ...` (to 1.3 times the fitted strain in grip
-strain, which runs ahead of the extensometer's); its engineering curve (stress_Pa against the
+Each trial is one run of BASE with KEY=VALUE overrides through the demcp Python module, in this process
+and without files (to 1.3 times the fitted strain in grip strain, which runs ahead of the
+extensometer's); its engineering curve (stress_Pa against the
 extensometer strain) is compared with the target at the target's strain points. The objective is the
 root-mean-square of ln(stress / target stress) over those points (symmetric in over- and
 under-prediction, and never saturating, so the search always has a slope); a point the specimen did
@@ -30,14 +31,20 @@ import csv
 import json
 import math
 import os
-import shutil
-import subprocess
 import sys
-import tempfile
 
 import numpy as np
-import yaml
 from scipy.optimize import minimize
+
+try:
+    import demcp
+except ImportError:  # run from a source checkout: the module of its build/
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "python"))
+    try:
+        import demcp
+    except ImportError as e:
+        sys.exit(f"calibrate_curve: the demcp Python module is not found ({e}): build demcp (it builds the "
+                 "module in build/python), install it (cmake --install), or put its folder on PYTHONPATH")
 
 REPORT_STRAINS = (0.01, 0.02, 0.05, 0.10)
 
@@ -56,18 +63,12 @@ def read_target(path):
     return label or os.path.basename(path), np.array(rows)
 
 
-def read_curve(run_dir):
-    """Extensometer strain, stress (Pa), summary.json and the run's loading velocity (m/s)."""
-    strain, stress = [], []
-    with open(os.path.join(run_dir, "stress_strain.csv")) as f:
-        for r in csv.DictReader(f):
-            strain.append(float(r["strain"]))
-            stress.append(float(r["stress_Pa"]))
-    with open(os.path.join(run_dir, "summary.json")) as f:
-        summary = json.load(f)
-    with open(os.path.join(run_dir, "config.yaml")) as f:
-        velocity = float(yaml.safe_load(f)["loading"]["velocity"])
-    return np.array(strain), np.array(stress), summary, velocity
+def run_trial(config, threads):
+    """Extensometer strain, stress (Pa), the summary and the loading velocity (m/s) of one run."""
+    sim = demcp.Simulation(config, threads=threads)
+    summary = sim.run()
+    curve = sim.curve()
+    return curve["strain"], curve["stress_Pa"], summary, config["loading.velocity"]
 
 
 def stress_at(strain, stress, eps):
@@ -113,8 +114,7 @@ def main():
     ap.add_argument("--trials", type=int, default=24, help="number of demcp runs (default 24)")
     ap.add_argument("--max-strain", type=float, default=None,
                     help="fit up to this strain (default: the target's last point)")
-    ap.add_argument("--demcp", default=os.path.join(os.path.dirname(__file__), "..", "build", "apps", "demcp"))
-    ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--threads", type=int, default=None, help="threads per run (default: by the problem size)")
     ap.add_argument("--no-rate-check", action="store_true",
                     help="do not run the best parameters again at half the loading velocity")
     ap.add_argument("--out", default="results/calibration")
@@ -136,24 +136,20 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     trials = []
 
-    def run(values, extra=()):
-        d = tempfile.mkdtemp(prefix="trial_", dir=a.out)
-        cmd = [a.demcp, "run", a.base, "--quiet", "--out", os.path.join(d, "run"),
-               "--set", f"loading.max_strain={1.3 * max_strain:.6g}", "--set", "output.vtk=false", "--set", "output.plot=false"]
-        if a.threads:
-            cmd += ["--threads", str(a.threads)]
-        for s in a.set:
-            cmd += ["--set", s]
-        for k, v in zip(names, values):
-            cmd += ["--set", f"{k}={v:.6g}"]
-        for s in extra:
-            cmd += ["--set", s]
-        r = subprocess.run(cmd, capture_output=True, text=True)
-        if r.returncode != 0:
-            sys.exit(f"calibrate_curve: demcp failed (exit {r.returncode}):\n{' '.join(cmd)}\n{r.stderr}")
-        curve = read_curve(os.path.join(d, "run"))
-        shutil.rmtree(d)  # each trial is only its curve
-        return curve
+    fixed = {}
+    for s in a.set:
+        key, eq, value = s.partition("=")
+        if not eq:
+            sys.exit(f"calibrate_curve: --set {s!r}: expected KEY=VALUE")
+        fixed[key] = value
+
+    def run(values, extra=None):
+        overrides = {"loading.max_strain": f"{1.3 * max_strain:.6g}", "output.vtk": False, "output.plot": False,
+                     **fixed, **{k: f"{v:.6g}" for k, v in zip(names, values)}, **(extra or {})}
+        try:
+            return run_trial(demcp.load_config(a.base, overrides), a.threads)
+        except (demcp.ConfigError, demcp.NumericalError) as e:
+            sys.exit(f"calibrate_curve: demcp refused or failed the trial {overrides}:\n{e}")
 
     def objective(z):
         z = np.clip(z, lo, hi)
@@ -177,7 +173,7 @@ def main():
     errs = relative_errors(strain, stress, target, REPORT_STRAINS)
     rate_check, half = None, None
     if not a.no_rate_check:
-        half = run(best_values, [f"loading.velocity={0.5 * velocity:.6g}"])
+        half = run(best_values, {"loading.velocity": f"{0.5 * velocity:.6g}"})
         differences = []
         for eps in REPORT_STRAINS:
             full_s, half_s = mean_stress_near(strain, stress, eps), mean_stress_near(half[0], half[1], eps)

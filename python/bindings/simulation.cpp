@@ -90,6 +90,7 @@ class Simulation {
 
   py::object summary() { return to_python(driver().summary()); }
   std::string checkpoint() { return live_driver().checkpoint().string(); }
+  void turn_grips(double direction) { live_driver().turn_grips(direction); }
   bool done() { return finished_ || driver().done(); }
   const System& system() const { return sim_->system(); }
   const Config& config() const { return sim_->config(); }
@@ -170,6 +171,9 @@ void bind_simulation(py::module_& m) {
       .def("finish", &Simulation::finish,
            "Ends the run as demcp run does (last record and frame, closing checkpoint, summary.json, plot) and "
            "returns the summary")
+      .def("turn_grips", &Simulation::turn_grips, py::arg("direction"),
+           "From now on the grips move at direction x their speed: 1 pulls, 0 holds, -1 pushes back (blended "
+           "over the start-up ramp's time, so no stress wave starts); it travels in checkpoints")
       .def("record", &Simulation::record, "The latest row of the stress-strain record, as a dict")
       .def("curve", &Simulation::curve, "Every row of the record so far: a dict of NumPy arrays by column")
       .def("summary", &Simulation::summary, "summary.json's figures as they stand now")

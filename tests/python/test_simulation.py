@@ -134,3 +134,24 @@ def test_bad_input_raises_config_error_and_never_crashes(tmp_path, small_config)
         demcp.Simulation(small_config, out=str(tmp_path / "busy"))
     with pytest.raises(demcp.ConfigError):
         demcp.Simulation(small_config).run(every=0)
+
+
+def test_turned_grips_hold_and_push_back_and_the_turn_is_checkpointed(tmp_path, small_config):
+    sim = demcp.Simulation(small_config.with_overrides({"loading.velocity": 2.0}), out=str(tmp_path / "run"))
+    sim.step(200)
+    with pytest.raises(demcp.ConfigError):
+        sim.turn_grips(1.5)
+    sim.turn_grips(0.0)
+    # Once the turn is over the grips stand still: the grip strain no longer changes.
+    sim.step(600)
+    held = sim.record()["grip_strain"]
+    sim.step(100)
+    assert sim.record()["grip_strain"] == held
+    sim.checkpoint()
+    sim.turn_grips(-1.0)
+    sim.step(400)
+    assert sim.record()["grip_strain"] < held
+    # The held state travels in the checkpoint: a resume from it holds too.
+    again = demcp.Simulation.resume(str(tmp_path / "run"))
+    again.step(50)
+    assert again.record()["grip_strain"] == held

@@ -1,5 +1,4 @@
 # The Python scripts of scripts/, run against the demcp of this build (label cli).
 add_test(NAME Scripts.CalibrateCurve
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/test_calibrate_curve.py $<TARGET_FILE:demcp>
-                 ${PROJECT_SOURCE_DIR})
-set_tests_properties(Scripts.CalibrateCurve PROPERTIES LABELS cli)
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/test_calibrate_curve.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(Scripts.CalibrateCurve PROPERTIES LABELS cli ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")

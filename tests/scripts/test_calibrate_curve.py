@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""scripts/calibrate_curve.py on a tiny cylinder: the reported best is the least objective of its
+"""scripts/calibrate_curve.py (through the demcp Python module) on a tiny cylinder: the reported best is the least objective of its
 trials, the reported errors are those of the stress the best run reaches, the quasi-static check runs
 at half the velocity, and bad input is refused."""
 import json
@@ -8,7 +8,7 @@ import subprocess
 import sys
 import tempfile
 
-demcp, source = sys.argv[1], sys.argv[2]
+source = sys.argv[1]
 script = os.path.join(source, "scripts", "calibrate_curve.py")
 out = tempfile.mkdtemp(prefix="calibrate_")
 base = os.path.join(out, "tiny.yaml")
@@ -17,7 +17,7 @@ with open(base, "w") as f:
             "name: tiny\nspecimen:\n  gauge_diameter: 2.2e-3\n  gauge_length: 4.4e-3\n"
             "loading:\n  velocity: 20\n")
 target = os.path.join(source, "data", "nimonic75_600C_estimate.csv")
-common = [sys.executable, script, "--demcp", demcp, "--base", base, "--target", target, "--max-strain", "0.01"]
+common = [sys.executable, script, "--base", base, "--target", target, "--max-strain", "0.01"]
 r = subprocess.run(common + ["--param", "bonds.shear_strength=0.1e9:0.6e9", "--trials", "3", "--out", out],
                    capture_output=True, text=True)
 assert r.returncode == 0, r.stdout + r.stderr

@@ -74,6 +74,8 @@ double grip_direction(const TensileRig& rig, double t) {
   return g.to + (g.from - g.to) * 0.5 * (1.0 + std::cos(M_PI * phase));
 }
 
+void turn_grips(TensileRig& rig, double t, double to) { rig.turn = {.since = t, .from = grip_direction(rig, t), .to = to}; }
+
 double grip_speed(const TensileRig& rig, double t) {
   const double direction = grip_direction(rig, t);
   if (t >= rig.ramp_time) return rig.velocity * direction;

@@ -61,6 +61,8 @@ double lateral_strain(const System& s, const LateralGauge& g);
 
 // The grips' direction at time t, in [-1, 1] (GripTurn).
 double grip_direction(const TensileRig& rig, double t);
+// Starts a turn at time t from the grips' direction then to `to` (GripTurn).
+void turn_grips(TensileRig& rig, double t, double to);
 // Grip speed at time t: a half-cosine ramp from 0 to the full speed over ramp_time, then constant,
 // times the grips' direction.
 double grip_speed(const TensileRig& rig, double t);

@@ -14,10 +14,11 @@ std::string run_state_json(const RunChecks& checks, const RunState& st) {
   nlohmann::json j = nlohmann::json::parse(checks.save());
   j["csv_digest"] = st.csv_digest.value();
   j["finished"] = st.finished ? nlohmann::json(stop_reason_name(*st.finished)) : nlohmann::json(nullptr);
-  // Only once the grips have turned: before that (and in every run without unload-reload) the
-  // defaults are the state, and the checkpoint stays as it was before unload-reload existed.
-  if (!st.unloading.branches().empty()) {
-    const GripTurn& t = st.rig.turn;
+  // Only once the grips have turned (by unload-reload or a caller): before that the defaults are the
+  // state, and the checkpoint stays as it was before grip turns existed.
+  const GripTurn& t = st.rig.turn;
+  const bool turned = t.since != 0 || t.from != 1 || t.to != 1;
+  if (turned || !st.unloading.branches().empty()) {
     j["grip_turn"] = {t.since, t.from, t.to};
     j["unloading"] = st.unloading.save();
   }

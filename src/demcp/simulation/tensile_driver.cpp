@@ -6,6 +6,8 @@
 #include <iostream>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "demcp/backend/cpu.hpp"
 #include "demcp/backend/threads.hpp"
 #include "demcp/dynamics/step.hpp"
@@ -154,6 +156,12 @@ std::filesystem::path TensileDriver::checkpoint() {
   const std::filesystem::path written = checkpoints_->write(s_.step, capture(s_, st_, checks_, hash_));
   checkpoint_step_ = s_.step;
   return written;
+}
+
+void TensileDriver::turn_grips(double direction) {
+  if (!(direction >= -1 && direction <= 1))
+    throw InputError(fmt::format("turn_grips: direction {:g}; allowed: -1 (push back) to 1 (pull)", direction));
+  demcp::turn_grips(st_.rig, s_.time, direction);
 }
 
 void TensileDriver::limit_steps(std::int64_t max_steps) {

@@ -42,6 +42,9 @@ class TensileDriver {
   std::filesystem::path checkpoint();
   // The run's step limit from now on: the step number it stops at, as --max-steps sets it.
   void limit_steps(std::int64_t max_steps);
+  // Turns the grips from now on to `direction` times their speed (1 pulls, 0 holds, -1 pushes back),
+  // blended by a half cosine over the start-up ramp's time as unload-reload turns them.
+  void turn_grips(double direction);
   // Every row of stress_strain.csv so far.
   const std::vector<StressStrainRow>& curve() const { return curve_; }
   // summary.json's figures as they stand now.

@@ -8,17 +8,13 @@
 
 namespace demcp {
 
-namespace {
-void turn(TensileRig& rig, double t, double to) { rig.turn = {.since = t, .from = grip_direction(rig, t), .to = to}; }
-}  // namespace
-
 void UnloadSchedule::at_record(const TensileReading& r, std::size_t index, double t, TensileRig& rig) {
   if (!branches_.empty()) {
     UnloadBranch& b = branches_.back();
     if (!b.end) {
       if (r.stress <= to_ * b.stress) {
         b.end = index;
-        turn(rig, t, 1.0);
+        turn_grips(rig, t, 1.0);
       }
       return;
     }
@@ -29,7 +25,7 @@ void UnloadSchedule::at_record(const TensileReading& r, std::size_t index, doubl
   }
   if (branches_.size() < at_.size() && r.strain >= at_[branches_.size()]) {
     branches_.push_back({.start = index, .end = std::nullopt, .rejoin = std::nullopt, .strain = r.strain, .stress = r.stress});
-    turn(rig, t, -1.0);
+    turn_grips(rig, t, -1.0);
   }
 }
 
