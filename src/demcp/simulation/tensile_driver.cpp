@@ -100,7 +100,10 @@ TensileDriver::TensileDriver(const Config& config, const RunOptions& opt, System
   }
   if (resumed) {
     curve_ = resumed->rows;
-    for (const StressStrainRow& r : curve_) peak_ = std::max(peak_, r.stress_Pa);
+    for (const StressStrainRow& r : curve_) {
+      peak_ = std::max(peak_, r.stress_Pa);
+      farthest_grip_strain_ = std::max(farthest_grip_strain_, r.grip_strain);
+    }
   }
   if (!opt.quiet) log_run_start(std::cout, opt_, s_, st_, max_steps_, threads_, resumed != nullptr);
   if (!resumed) {
@@ -192,8 +195,12 @@ bool TensileDriver::advance() {
       stop_ = StopReason::strain_limit;
       return false;
     }
-    // The stress is low by design between an unloading and the strain it left: no fracture there.
-    if (!st_.unloading.in_excursion() && fracture_seen(last_.stress, peak_, drop_, floor_, curve_.size())) {
+    // The stress is low by design between an unloading and the strain it left, and while the grips
+    // are pushed back short of the farthest they have been (Simulation.turn_grips): no fracture there.
+    const bool at_farthest = last_.grip_strain >= farthest_grip_strain_;
+    farthest_grip_strain_ = std::max(farthest_grip_strain_, last_.grip_strain);
+    if (!st_.unloading.in_excursion() && at_farthest &&
+        fracture_seen(last_.stress, peak_, drop_, floor_, curve_.size())) {
       fractured_ = true;
       stop_ = StopReason::fractured;
       return false;

@@ -77,6 +77,7 @@ class TensileDriver {
   std::optional<PvdSeries> series_;
   std::vector<StressStrainRow> curve_;
   double peak_ = 0;
+  double farthest_grip_strain_ = 0;  // the largest grip strain recorded: fracture is looked for there only
   TensileReading last_{};  // of the latest record in the loop
   std::optional<std::uint64_t> checkpoint_step_;
   std::optional<StopReason> stop_;
