@@ -2,3 +2,7 @@
 add_test(NAME Scripts.CalibrateCurve
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/test_calibrate_curve.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(Scripts.CalibrateCurve PROPERTIES LABELS cli ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+add_test(NAME Scripts.TextureExampleFrame
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/test_texture_example_frame.py $<TARGET_FILE:demcp>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(Scripts.TextureExampleFrame PROPERTIES LABELS cli)

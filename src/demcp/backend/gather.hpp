@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: MIT
-// The fixed-order per-element sum that the force stages share (bond-indexed outputs, no scatter).
+// The fixed-order per-element sums of the CPU back-end's force stages (bond-indexed outputs, no
+// scatter); backend.hpp lists what the rest of the code calls.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 
 #include "demcp/core/bonds.hpp"
 #include "demcp/core/elements.hpp"
+#include "demcp/model/system.hpp"
 
-namespace demcp::cpu {
+namespace demcp::backend::cpu {
 
 // Adds to each element's resultant force the sum of force_of(k, entry) over the entries k of its list
 // in adj, in list order: the same bits for any thread count.
@@ -23,4 +25,9 @@ void add_gathered_forces(Elements& e, const BondAdjacency& adj, ForceOf&& force_
   }
 }
 
-}  // namespace demcp::cpu
+// Adds the many-body term's forces to each element's resultant (called by gather_forces).
+void gather_manybody_forces(System& s);
+// Adds the contact forces to each element's resultant (called by gather_forces).
+void gather_contact_forces(System& s);
+
+}  // namespace demcp::backend::cpu

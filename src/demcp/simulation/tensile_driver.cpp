@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "demcp/backend/cpu.hpp"
+#include "demcp/backend/backend.hpp"
 #include "demcp/backend/threads.hpp"
 #include "demcp/dynamics/step.hpp"
 #include "demcp/io/json_summary.hpp"
@@ -117,7 +117,7 @@ TensileReading TensileDriver::write_record() {
   const System& s = s_;
   const TensileRig& rig = st_.rig;
   const TensileReading r = read_tensile(s, rig);
-  const double ke = cpu::kinetic_energy(s);
+  const double ke = backend::kinetic_energy(s);
   if (!std::isfinite(r.stress) || !std::isfinite(ke)) check_finite(s);
   const double ratio = s.measures.unbalanced_ratio();
   const BondCounters& c = s.counters;
@@ -135,7 +135,7 @@ TensileReading TensileDriver::write_record() {
                             .bonds_broken_shear = static_cast<double>(c.broken_shear),
                             .bonds_failed_permanently = static_cast<double>(c.failed_permanently),
                             .bonds_created = static_cast<double>(c.created),
-                            .kinetic_energy_free_J = cpu::free_kinetic_energy(s),
+                            .kinetic_energy_free_J = backend::free_kinetic_energy(s),
                             .lateral_strain = lateral_strain(s, st_.lateral)};
   const StressStrainValues values = values_of(row);
   if (csv_) csv_->row(values.data());

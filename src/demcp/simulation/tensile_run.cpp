@@ -53,13 +53,7 @@ RunOutcome run_to_end(TensileSimulation& sim) {
 
 CheckpointData checkpoint_of(const System& s) {
   CheckpointData d;
-  d.elements = s.elements;
-  d.bonds = s.bonds;
-  d.cell = s.cell;
-  d.dt = s.dt;
-  d.time = s.time;
-  d.step = s.step;
-  d.counters = s.counters;
+  static_cast<State&>(d) = s;
   return d;
 }
 
@@ -154,13 +148,7 @@ std::unique_ptr<TensileSimulation> TensileSimulation::resume(const fs::path& dir
                      "with a larger loading.max_strain or a lower loading.fracture_drop)");
   System& s = sim->s_;
   s.model = model_from_config(config);
-  s.elements = std::move(d.elements);
-  s.bonds = std::move(d.bonds);
-  s.cell = d.cell;
-  s.dt = d.dt;
-  s.time = d.time;
-  s.step = d.step;
-  s.counters = d.counters;
+  static_cast<State&>(s) = std::move(static_cast<State&>(d));
   threads::configure_threads(opt.threads, s.elements.size());
   RunState& st = sim->st_;
   st.unloading = unload_schedule(config);

@@ -1,17 +1,25 @@
 // SPDX-License-Identifier: MIT
-// The CPU back-end: the loops that run each stage of the time step over the state, with OpenMP.
-// Physics comes from the evaluators in bonds/ and dynamics/; this file decides only how to loop.
-// Small systems run serially (the `if` clauses): a parallel region costs more than a tiny loop.
-// Each loop writes to arrays indexed by its own loop variable, so 1 or N threads give the same bits:
+// The back-end interface: every loop over the state that the time step (dynamics/step.cpp), the static
+// solver (loading/linear_response.cpp), the probes and the tensile rig run, and the thread policy
+// (threads.hpp). This is the list a second back-end implements; the physics it calls are the pure
+// evaluators of bonds/, manybody/ and model/. The CPU back-end implements it with OpenMP (cpu.cpp,
+// manybody_stage.cpp, contact_stage.cpp, parallel.hpp; its own helpers in backend::cpu, gather.hpp):
+// small systems run serially (the `if` clauses), as a parallel region costs more than a tiny loop;
+// each loop writes to arrays indexed by its own loop variable, so 1 or N threads give the same bits:
 // bonds are evaluated into bond-indexed outputs, then each element gathers its own.
+// What a distributed back-end would need beyond this list: docs/ARCHITECTURE.md.
 #pragma once
-#include "demcp/dynamics/system.hpp"
+#include <vector>
 
-namespace demcp::cpu {
+#include "demcp/backend/parallel.hpp"
+#include "demcp/backend/threads.hpp"
+#include "demcp/model/system.hpp"
+
+namespace demcp::backend {
 
 // Stage: evaluate every bond into bond-indexed outputs and flag bonds whose strength is exceeded.
 void evaluate_bonds(System& s);
-// Many-body term (docs/derivations.md §2.3; manybody_stage.cpp). Recomputes its data: when the adjacency
+// Many-body term (docs/derivations.md §2.3). Recomputes its data: when the adjacency
 // changed, the bond slots, Ω_i and ΔC per grain; then the reference vectors (each bond's ref_branch,
 // its branch at its last (re)formation) and V_i⁻¹ over the intact bonds.
 // Does nothing (and frees the data) when manybody.type is none.
@@ -23,8 +31,6 @@ void evaluate_manybody(System& s);
 // The pair force f_ij − f_ji that the term puts on j along bond b at the last evaluation (zero when off),
 // for the Love–Weber stress. Kept apart from the bond's force_j, whose torques follow from it alone.
 Vec3 manybody_pair_force(const System& s, std::uint32_t b);
-// Adds the term's forces to each element's resultant (called by gather_forces).
-void gather_manybody_forces(System& s);
 // Many-body energy Σ_i E_i (J) at the current positions; refresh_manybody must be current.
 double manybody_energy(const System& s);
 // Adds each element's share of the many-body term's translational stiffness (manybody_stiffness_bound
@@ -35,8 +41,6 @@ void add_manybody_stiffness(const System& s, std::vector<double>& k_tr);
 void gather_forces(System& s);
 // Stage (contact on): refresh the contact list if stale and evaluate each contact's force.
 void evaluate_contacts(System& s);
-// Adds the contact forces to each element's resultant (called by gather_forces).
-void gather_contact_forces(System& s);
 // s.measures from the resultants before damping: the grip reactions and the quasi-static figures
 // (mean unbalanced force of the free elements, mean bond force). Only recorded steps need them.
 void measure_balance(System& s);
@@ -48,9 +52,9 @@ void damp_and_half_kick(System& s);
 // Stages 1 and 2 of the step in one pass over the elements: the half kick, then x += dt v for all
 // elements (grips move at their prescribed velocity).
 void half_kick_and_drift(System& s);
-// Collects flagged bonds into s.events in id order.
+// Collects flagged bonds into s.bond_events.flagged in id order.
 void collect_bond_events(System& s);
-// Rewiring stage (docs/model.md §5): collects into s.new_pairs, sorted by (i, j), every pair within the
+// Rewiring stage (docs/model.md §5): collects into s.rewiring.new_pairs, sorted by (i, j), every pair within the
 // bonding gap that has no bond in any state (cell-grid search, serial: the order is fixed).
 void collect_rewiring_pairs(System& s);
 // Kinetic energy of all elements, translational and rotational (J), with the inertia the dynamics use
@@ -62,4 +66,4 @@ double free_kinetic_energy(const System& s);
 // Elastic energy stored in all intact bonds (J).
 double bond_energy(const System& s);
 
-}  // namespace demcp::cpu
+}  // namespace demcp::backend
