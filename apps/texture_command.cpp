@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: MIT
 // demcp texture FRAME.vtu (docs/texture.md): fibre fractions, pole figures and the inverse pole figure
 // of the tensile axis of a frame's gauge section, to texture.json and a PNG.
-#include "texture_command.hpp"
+#include "commands.hpp"
 
 #include <fmt/format.h>
 
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -16,8 +15,7 @@
 #include "demcp/io/atomic_file.hpp"
 #include "demcp/simulation/frame_texture.hpp"
 #include "demcp/util/error.hpp"
-#include "demcp/util/output_files.hpp"
-#include "demcp/util/process.hpp"
+#include "demcp/util/locations.hpp"
 
 namespace demcp::cli {
 
@@ -47,25 +45,6 @@ std::array<double, 2> parse_gauge(const std::string& gauge) {
   return {from, to};
 }
 
-// The PNG, drawn by scripts/plot_texture.py with the plotting interpreter (README: $DEMCP_PYTHON, an
-// absolute path, when set; else /usr/bin/python3). Returns "" on success, else why not. Absolute
-// paths, so that neither is ever taken for an option of the script.
-std::string draw_texture_png(const fs::path& json, const fs::path& png, bool quiet) {
-  const char* env = std::getenv("DEMCP_PYTHON");
-  const std::string python = env != nullptr && *env != '\0' ? env : "/usr/bin/python3";
-  const int status = run_program({python, std::string(DEMCP_SCRIPTS_DIR) + "/plot_texture.py",
-                                  fs::absolute(json).string(), "--out", fs::absolute(png).string()},
-                                 quiet);
-  return status == 0 ? "" : "it needs " + python + " with numpy and matplotlib";
-}
-
-// An earlier result is replaced only with --force (checked before the work, and again by the
-// exclusive write); temporary files a killed command left go first.
-void check_result(const fs::path& path, const fs::path& frame, bool force) {
-  remove_stale_temp_files_of(path);
-  check_output_file(path, {frame}, force, "texture: output");
-}
-
 int texture(const TextureArgs& a) {
   const fs::path frame = a.frame;
   const fs::path png = a.out.empty() ? frame.parent_path() / (frame.stem().string() + "_texture.png") : fs::path(a.out);
@@ -75,8 +54,8 @@ int texture(const TextureArgs& a) {
   TextureOptions o;
   o.axis = a.axis[0];
   if (!a.gauge.empty()) o.gauge = parse_gauge(a.gauge);
-  check_result(json, frame, a.force);
-  check_result(png, frame, a.force);
+  check_result_file(json, {frame}, a.force, "texture: output");
+  check_result_file(png, {frame}, a.force, "texture: output");
   const FrameTexture t = frame_texture(frame, o);
   if (a.force) write_file_atomically(json, texture_json(frame, t, o));
   else write_new_file_atomically(json, texture_json(frame, t, o));
@@ -95,15 +74,17 @@ int texture(const TextureArgs& a) {
                    t.inverse_pole_figure.max(), json.string());
   // A replaced figure goes first, so that a failed drawing never leaves one of another frame.
   if (a.force) fs::remove(png);
-  const std::string why_not = draw_texture_png(json, png, a.quiet);
+  // Absolute paths, so that neither is ever taken for an option of the script.
+  const std::string why_not =
+      run_plot_script("plot_texture.py", {fs::absolute(json).string(), "--out", fs::absolute(png).string()}, a.quiet);
   if (why_not.empty()) std::cout << png.string() << "\n";
-  else std::cerr << "demcp: note: " << png.string() << " not written (" << why_not << ")\n";
+  else std::cerr << "demcp: note: " << png.string() << " not written: " << why_not << "\n";
   return 0;
 }
 
 }  // namespace
 
-TextureCommand add_texture_command(CLI::App& app) {
+Command add_texture_command(CLI::App& app) {
   auto a = std::make_shared<TextureArgs>();
   auto* cmd = app.add_subcommand(
       "texture",

@@ -2,7 +2,11 @@
 # extension demcp._core (pybind11). In the build tree the package is assembled in
 # ${CMAKE_BINARY_DIR}/python, so `PYTHONPATH=<build>/python` imports it; `cmake --install` puts it in
 # DEMCP_PYTHON_INSTALL_DIR under the prefix.
+# For the interpreter the plots use (cmake/install.cmake), which sees Debian's numpy.
 set(PYBIND11_FINDPYTHON ON)
+if(Python3_EXECUTABLE AND NOT DEFINED Python_EXECUTABLE)
+  set(Python_EXECUTABLE ${Python3_EXECUTABLE})
+endif()
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 pybind11_add_module(demcp_python MODULE NO_EXTRAS bindings/module.cpp bindings/config.cpp bindings/tools.cpp bindings/simulation.cpp)

@@ -14,13 +14,13 @@ fi
 source_dir=$(realpath "$(dirname "$0")/..")
 if [[ ! -f "$1/CMakeCache.txt" ]]; then
   cmake -S "$source_dir" -B "$1" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DDEMCP_FUZZ=ON \
-    -DDEMCP_TESTS=OFF -DDEMCP_BENCH=OFF
+    -DDEMCP_TESTS=OFF -DDEMCP_BENCH=OFF -DDEMCP_PYTHON_MODULE=OFF
 fi
 build=$(realpath "$1")
 seconds=$(( $2 / 2 > 0 ? $2 / 2 : 1 ))
 seeds=$source_dir/tests/fuzz/corpus
 
-cmake --build "$build" -j1 --target fuzz_checkpoint fuzz_config fuzz_packing_file fuzz_vtu make_checkpoint_seed
+cmake --build "$build" -j"$(nproc)" --target fuzz_checkpoint fuzz_config fuzz_packing_file fuzz_vtu make_checkpoint_seed
 find_binary() { find "$build" -type f -name "$1" -perm -u+x | head -n 1; }
 
 work=$build/fuzz

@@ -15,13 +15,15 @@ kinds=("$@")
 jobs=$(nproc)
 # -O2 (Eigen is slow without inlining), line tables only (-g1: readable stacks, a quicker build),
 # assertions on (no NDEBUG).
-common=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O2 -g1" -DDEMCP_BENCH=OFF -DDEMCP_LONG_TESTS=OFF)
+common=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O2 -g1" -DDEMCP_BENCH=OFF -DDEMCP_LONG_TESTS=OFF
+        -DDEMCP_PYTHON_MODULE=OFF)
 skip=(-E '^Cli\.ManyBodyFit')
 
 for kind in "${kinds[@]}"; do
   case "$kind" in
     address)
-      cmake -S . -B build-asan "${common[@]}" -DDEMCP_SANITIZE=address,undefined
+      # Only the unit and cli tests are built: they are the ones run here.
+      cmake -S . -B build-asan "${common[@]}" -DDEMCP_SANITIZE=address,undefined "-DDEMCP_TEST_LABELS=unit;cli"
       cmake --build build-asan -j"$jobs"
       ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1 \
       UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \

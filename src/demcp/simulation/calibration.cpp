@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "demcp/util/error.hpp"
+#include "demcp/util/locations.hpp"
 
 namespace demcp {
 
@@ -29,27 +30,8 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }
 }  // namespace
 
-std::filesystem::path data_directory() {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> candidates;
-  if (const char* env = std::getenv("DEMCP_DATA_DIR"); env != nullptr && *env != '\0') candidates.emplace_back(env);
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    candidates.push_back(exe.parent_path() / ".." / ".." / "data");
-    candidates.push_back(exe.parent_path() / ".." / "share" / "demcp");
-  }
-  std::string tried;
-  for (const fs::path& dir : candidates) {
-    if (fs::is_regular_file(dir / kMaterialFile, ec)) return fs::weakly_canonical(dir, ec);
-    tried += (tried.empty() ? "" : ", ") + dir.string();
-  }
-  throw InputError(fmt::format("{} not found; set DEMCP_DATA_DIR to the folder holding it (tried: {})",
-                               kMaterialFile, tried.empty() ? "nothing" : tried));
-}
-
 std::vector<MaterialEntry> material_table() {
-  const std::filesystem::path path = data_directory() / kMaterialFile;
+  const std::filesystem::path path = resource_dir(Resource::data) / kMaterialFile;
   std::ifstream in(path);
   if (!in) throw InputError(fmt::format("{}: cannot be read", path.string()));
   std::vector<MaterialEntry> table;

@@ -114,11 +114,21 @@ ElasticReport measure_elastic(const System& reference, const ProbeSettings& sett
   return r;
 }
 
-ElasticReport elastic_report(const Config& config, bool with_stability) {
+ElasticReport elastic_report(const Config& config, bool with_stability,
+                             const std::function<void(const std::string& phase)>& on_phase) {
+  const auto phase = [&](const std::string& what) {
+    if (on_phase) on_phase(what);
+  };
   const Config c = probe_config(config);
+  phase("assembling the cell");
   const Assembly a = build_assembly(c);
+  phase(fmt::format("probing {} elements, {} bonds (6 strain components)", a.system.elements.size(),
+                    a.system.bonds.size()));
   ElasticReport r = measure_elastic(a.system, probe_settings(c));
-  if (with_stability) r.stability = check_stability(a.system);
+  if (with_stability) {
+    phase("checking stability");
+    r.stability = check_stability(a.system);
+  }
   return r;
 }
 
