@@ -2,11 +2,9 @@
 # extension demcp._core (pybind11). In the build tree the package is assembled in
 # ${CMAKE_BINARY_DIR}/python, so `PYTHONPATH=<build>/python` imports it; `cmake --install` puts it in
 # DEMCP_PYTHON_INSTALL_DIR under the prefix.
-# For the interpreter the plots use (cmake/install.cmake), which sees Debian's numpy.
-set(PYBIND11_FINDPYTHON ON)
-if(Python3_EXECUTABLE AND NOT DEFINED Python_EXECUTABLE)
-  set(Python_EXECUTABLE ${Python3_EXECUTABLE})
-endif()
+# For the interpreter the plots use (cmake/install.cmake: /usr/bin/python3 first, which sees Debian's
+# numpy); pybind11 builds for the Python3 found here.
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 pybind11_add_module(demcp_python MODULE NO_EXTRAS bindings/module.cpp bindings/config.cpp bindings/tools.cpp bindings/simulation.cpp)
@@ -23,7 +21,7 @@ endforeach()
 
 # Debian's interpreter searches <prefix>/lib/python3/dist-packages for /usr and
 # <prefix>/lib/python3.X/dist-packages for /usr/local; other prefixes need PYTHONPATH (docs/python.md).
-set(DEMCP_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+set(DEMCP_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where cmake --install puts the Python package, relative to the prefix")
 install(TARGETS demcp_python LIBRARY DESTINATION ${DEMCP_PYTHON_INSTALL_DIR}/demcp)
 install(FILES ${package_sources} DESTINATION ${DEMCP_PYTHON_INSTALL_DIR}/demcp)
