@@ -14,7 +14,7 @@ fi
 source_dir=$(realpath "$(dirname "$0")/..")
 if [[ ! -f "$1/CMakeCache.txt" ]]; then
   cmake -S "$source_dir" -B "$1" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DDEMCP_FUZZ=ON \
-    -DDEMCP_TESTS=OFF -DDEMCP_BENCH=OFF
+    -DDEMCP_TESTS=OFF -DDEMCP_BENCH=OFF -DDEMCP_PYTHON_MODULE=OFF
 fi
 build=$(realpath "$1")
 seconds=$(( $2 / 2 > 0 ? $2 / 2 : 1 ))

@@ -15,7 +15,8 @@ kinds=("$@")
 jobs=$(nproc)
 # -O2 (Eigen is slow without inlining), line tables only (-g1: readable stacks, a quicker build),
 # assertions on (no NDEBUG).
-common=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O2 -g1" -DDEMCP_BENCH=OFF -DDEMCP_LONG_TESTS=OFF)
+common=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O2 -g1" -DDEMCP_BENCH=OFF -DDEMCP_LONG_TESTS=OFF
+        -DDEMCP_PYTHON_MODULE=OFF)
 skip=(-E '^Cli\.ManyBodyFit')
 
 for kind in "${kinds[@]}"; do

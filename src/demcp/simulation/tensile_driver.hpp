@@ -37,8 +37,16 @@ class TensileDriver {
 
   // The latest row of stress_strain.csv.
   const StressStrainRow& record() const { return curve_.back(); }
-  // Writes a checkpoint of the current step into the rotation.
-  void checkpoint();
+  // Writes a checkpoint of the current step into the rotation and returns its path; throws
+  // InputError for a run without an output folder.
+  std::filesystem::path checkpoint();
+  // The run's step limit from now on: the step number it stops at, as --max-steps sets it.
+  void limit_steps(std::int64_t max_steps);
+  // Turns the grips from now on to `direction` times their speed (1 pulls, 0 holds, -1 pushes back),
+  // blended by a half cosine over the start-up ramp's time as unload-reload turns them.
+  void turn_grips(double direction);
+  // Every row of stress_strain.csv so far.
+  const std::vector<StressStrainRow>& curve() const { return curve_; }
   // summary.json's figures as they stand now.
   nlohmann::json summary() const;
 
@@ -64,11 +72,12 @@ class TensileDriver {
   bool limit_given_;  // a limit the user gave ends the run as asked; the run's own budget running out does not
   std::uint64_t hash_;
   int threads_;
-  CheckpointRotation checkpoints_;
-  CsvWriter csv_;
+  std::optional<CheckpointRotation> checkpoints_;  // these two: none without an output folder
+  std::optional<CsvWriter> csv_;
   std::optional<PvdSeries> series_;
   std::vector<StressStrainRow> curve_;
   double peak_ = 0;
+  double farthest_grip_strain_ = 0;  // the largest grip strain recorded: fracture is looked for there only
   TensileReading last_{};  // of the latest record in the loop
   std::optional<std::uint64_t> checkpoint_step_;
   std::optional<StopReason> stop_;
