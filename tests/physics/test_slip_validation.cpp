@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+// plasticity.model slip against the facts of crystal plasticity (docs/crystal_validation.md), in
+// the cheapest form that still tests each: small single crystals of pair-bonded elements (isotropic
+// elasticity, bond modulus 200 GPa), no hardening (h0 = 0) for a crisp yield, rate exponent 50.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "demcp/config/config.hpp"
+#include "demcp/core/math.hpp"
+#include "demcp/simulation/tensile_run.hpp"
+
+using namespace demcp;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path source_dir() {
+  const char* source = std::getenv("DEMCP_SOURCE_DIR");
+  return source != nullptr ? source : DEMCP_SOURCE_DIR_DEFAULT;
+}
+
+constexpr double crss = 100e6;
+
+// A single crystal with the crystal direction d along the tensile axis z: the passive matrix g
+// (sample -> crystal) has g e_z = (sin Φ sin φ2, sin Φ cos φ2, cos Φ) for Bunge angles (0, Φ, φ2).
+std::string euler_of_axis(const Vec3& d) {
+  const Vec3 u = d.normalized();
+  const double rad = 180.0 / M_PI;
+  return fmt::format("[0, {:.12g}, {:.12g}]", std::acos(u.z()) * rad, std::atan2(u.x(), u.y()) * rad);
+}
+
+struct Curve {
+  std::vector<double> strain, stress;
+};
+
+Curve read_curve(const fs::path& out) {
+  Curve c;
+  std::ifstream csv(out / "stress_strain.csv");
+  std::string line, cell;
+  std::getline(csv, line);
+  std::vector<std::string> header;
+  for (std::stringstream h(line); std::getline(h, cell, ',');) header.push_back(cell);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t strain = column("strain"), stress = column("stress_Pa");
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    for (std::stringstream r(line); std::getline(r, cell, ',');) row.push_back(std::stod(cell));
+    c.strain.push_back(row.at(strain));
+    c.stress.push_back(row.at(stress));
+  }
+  return c;
+}
+
+// Mean stress over the records with strain in [lo, hi) (NaN if none).
+double mean_stress(const Curve& c, double lo, double hi) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < c.strain.size(); ++k)
+    if (c.strain[k] >= lo && c.strain[k] < hi) {
+      sum += c.stress[k];
+      ++n;
+    }
+  return n ? sum / n : NAN;
+}
+
+Curve run_crystal(const std::string& tag, const std::string& lattice, const Vec3& axis, double diameter,
+                  double max_strain, double velocity = 2) {
+  std::vector<std::string> overrides = {
+      "manybody.type=none", "manybody.dC11=0", "manybody.dC12=0", "manybody.dC44=0", "material.density=7800",
+      "bonds.modulus=200e9",
+      "bonds.tensile_strength=1e12", "bonds.shear_strength=1e12",     "plasticity.lattice=" + lattice,
+      fmt::format("plasticity.crss={}", crss), fmt::format("plasticity.saturation_crss={}", crss),
+      "plasticity.hardening_modulus=0", "plasticity.rate_exponent=50", "grains.euler_deg=" + euler_of_axis(axis),
+      fmt::format("specimen.gauge_diameter={}", diameter), fmt::format("loading.velocity={}", velocity), "loading.ramp_time=3e-6",
+      fmt::format("loading.max_strain={}", max_strain), "output.record_every=10", "output.vtk=false",
+      "output.plot=false"};
+  const Config config =
+      load_config((source_dir() / "examples" / "crystal" / "cu_single_crystal.yaml").string(), overrides);
+  RunOptions options;
+  options.out_dir = fs::temp_directory_path() / fmt::format("demcp_slip_validation_{}_{}", tag, getpid());
+  options.quiet = true;
+  fs::remove_all(options.out_dir);
+  run_tensile_test(config, options);
+  Curve c = read_curve(options.out_dir);
+  fs::remove_all(options.out_dir);
+  return c;
+}
+
+}  // namespace
+
+TEST(SlipValidation, SingleSlipCrystalFlowsAtTheCrssOnItsPrimarySystem) {
+  // Schmid's law where one system carries the flow: an FCC crystal pulled along [123] slips on
+  // (-111)[101], Schmid factor m = 7/15 = 0.467; without hardening its flow stress times m is ξ₀
+  // (Schmid), to the rate sensitivity of the flow rule (n = 50, γ̇ near γ̇₀: about 1 %). 1 500
+  // elements; measured flow·m/ξ₀ 0.962 at 0.8-0.95 % strain (the full 5 300-element [123] crystal:
+  // 0.985 at 2.5 %).
+  const double m = 7.0 / 15.0;
+  const Curve c = run_crystal("123", "fcc", Vec3(1, 2, 3), 3e-3, 0.01);
+  const double flow = mean_stress(c, 0.008, 0.0095);
+  std::cout << "[123] flow stress " << flow * 1e-6 << " MPa, flow m / xi0 " << flow * m / crss << "\n";
+  EXPECT_NEAR(flow * m / crss, 1.0, 0.05);
+  // Quasi-static: at half the loading rate (and so half γ̇₀, plasticity.reference_rate 0) the flow
+  // stress is the same within 1 %. With a fixed γ̇₀ it would fall by 1 − 2^(−1/n) = 1.4 %.
+  const double slow = mean_stress(run_crystal("123_slow", "fcc", Vec3(1, 2, 3), 3e-3, 0.01, 1.0), 0.008, 0.0095);
+  std::cout << "at half the rate " << slow * 1e-6 << " MPa\n";
+  EXPECT_NEAR(slow / flow, 1.0, 0.01);
+}
