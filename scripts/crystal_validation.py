@@ -4,9 +4,9 @@
 
 Runs demcp tensile tests of single crystals and polycrystals and prints, per study, the measured
 figures against their criterion:
-  schmid    FCC and BCC single crystals along [001], [011], [111]: 0.2 % offset yield times the
-            Schmid factor the same within 5 %; each at the loading velocity and at half of it
-            (quasi-static: the yield changes by < 1 %).
+  schmid    FCC and BCC single crystals along [001], [011], [111]: flow stress times the Schmid
+            factor the same within 5 %; each at the loading velocity and at half of it
+            (quasi-static: the flow stress changes by < 1 %).
   rotation  a single crystal oriented for single slip: its tensile axis after the run against the
             single-slip relation L sin(lambda) = L0 sin(lambda0); writes a stereographic-triangle PNG.
   isochoric examples/crystal/al_polycrystal.yaml scaled: lateral over axial strain increments of the
@@ -240,7 +240,8 @@ def study_rotation(a):
     name = "rotation_fcc_" + "".join(str(int(c)) for c in axis)
     s = run(a.binary, a.workdir, name,
             config_text(name, "fcc", euler, a.velocity, a.crss, a.rate_exponent, diameter=a.rotation_diameter,
-                        max_strain=a.rotation_strain, vtk=True) + "  vtk_every: %d\n" % a.vtk_every, a.threads)
+                        max_strain=a.rotation_strain, vtk=True) + "  vtk_every: %d\n" % a.vtk_every, a.threads,
+            a.reuse)
     m, n_, d_ = primary_system(axis)
     path = frame_axes(s["_out"])
     strain, final = path[-1]
