@@ -41,6 +41,8 @@ inline double slip_rate_slope(const SlipLaw& law, double tau, double xi) {
 // h₀ |1 − ξ/ξ∞|ᵃ sgn(1 − ξ/ξ∞): the hardening per unit of (interaction-weighted) slip.
 inline double hardening_slope(const SlipLaw& law, double xi) {
   const double x = 1.0 - xi / law.saturation_crss;
+  // Saturation is a fixed point, also for a = 0 (where pow gives 0⁰ = 1 and ξ would chatter about ξ∞).
+  if (x == 0) return 0;
   const double h = law.hardening_modulus * std::pow(std::abs(x), law.hardening_exponent);
   return x < 0 ? -h : h;
 }

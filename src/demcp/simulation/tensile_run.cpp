@@ -7,6 +7,7 @@
 #include <limits>
 #include <fmt/format.h>
 
+#include "demcp/backend/backend.hpp"
 #include "demcp/backend/threads.hpp"
 #include "demcp/bonds/network.hpp"
 #include "demcp/dynamics/step.hpp"
