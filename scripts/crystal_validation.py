@@ -47,6 +47,11 @@ def euler_of_axis(d):
     return (0.0, math.degrees(Phi), math.degrees(phi2))
 
 
+# The share of the neighbourhood's stress in the resolved stress (plasticity.nonlocal_fraction): the
+# figures of docs/crystal_validation.md were made with the element's own stress alone; --nonlocal-fraction.
+NONLOCAL_FRACTION = 0.0
+
+
 def config_text(name, lattice, euler, velocity, crss, rate_exponent, grains=1, diameter=4.6e-3,
                 length=0.0, max_strain=0.01, hardening=0.0, vtk=False, ramp=3e-6, density=7800.0, radius=(1.5e-4, 2.5e-4)):
     orientation = ("  orientation: fixed\n  euler_deg: [%.10g, %.10g, %.10g]\n" % euler) if euler else ""
@@ -76,6 +81,7 @@ plasticity:
   hardening_modulus: {hardening}
   rate_exponent: {rate_exponent}
   reference_rate: 0
+  nonlocal_fraction: {NONLOCAL_FRACTION}
 loading:
   velocity: {velocity}
   max_strain: {max_strain}
@@ -337,7 +343,11 @@ def main():
     p.add_argument("--vtk-every", type=int, default=1000)
     p.add_argument("--taylor-diameter", type=float, default=12e-3)
     p.add_argument("--taylor-radius", type=float, default=2e-4)
+    p.add_argument("--nonlocal-fraction", type=float, default=0.0,
+                   help="plasticity.nonlocal_fraction of every run (default 0, as the documented figures)")
     a = p.parse_args()
+    global NONLOCAL_FRACTION
+    NONLOCAL_FRACTION = a.nonlocal_fraction
     os.makedirs(a.workdir, exist_ok=True)
     for study in a.study.split(","):
         {"schmid": study_schmid, "rotation": study_rotation, "taylor": study_taylor, "isochoric": study_isochoric}[study](a)
