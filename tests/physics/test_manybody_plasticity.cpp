@@ -23,6 +23,7 @@
 #include <fmt/format.h>
 
 #include "demcp/simulation/tensile_run.hpp"
+#include "../support/curve.hpp"
 
 using namespace demcp;
 namespace fs = std::filesystem;
@@ -35,43 +36,9 @@ fs::path source_dir() {
   return source != nullptr ? source : DEMCP_SOURCE_DIR_DEFAULT;
 }
 
-struct Curve {
-  std::vector<double> strain, stress;
-  nlohmann::json summary;
-};
-
-Curve read_run(const fs::path& out) {
-  Curve c;
-  c.summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
-  std::ifstream csv(out / "stress_strain.csv");
-  std::string line, cell;
-  std::getline(csv, line);
-  std::vector<std::string> header;
-  for (std::stringstream h(line); std::getline(h, cell, ',');) header.push_back(cell);
-  const auto column = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  const std::size_t strain = column("strain"), stress = column("stress_Pa");
-  while (std::getline(csv, line)) {
-    std::vector<double> row;
-    for (std::stringstream r(line); std::getline(r, cell, ',');) row.push_back(std::stod(cell));
-    c.strain.push_back(row.at(strain));
-    c.stress.push_back(row.at(stress));
-  }
-  return c;
-}
-
-// Mean stress over the records with strain in [lo, hi) (NaN if none).
-double mean_stress(const Curve& c, double lo, double hi) {
-  double sum = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < c.strain.size(); ++k)
-    if (c.strain[k] >= lo && c.strain[k] < hi) {
-      sum += c.stress[k];
-      ++n;
-    }
-  return n ? sum / n : NAN;
-}
+using test::Curve;
+using test::mean_stress;
+using test::read_curve;
 
 }  // namespace
 
@@ -95,10 +62,11 @@ TEST(ManyBodyPlasticity, CopperTermWithReformationAndNoHardeningFlowsFlat) {
   options.quiet = true;
   fs::remove_all(options.out_dir);
   run_tensile_test(config, options);
-  const Curve c = read_run(options.out_dir);
+  const Curve c = read_curve(options.out_dir);
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(options.out_dir / "summary.json"));
   fs::remove_all(options.out_dir);
   // Plastic flow: more re-formations than bonds (measured: 2 846 of 540 bonds).
-  EXPECT_GT(c.summary.at("bonds_reformed").get<double>(), c.summary.at("n_bonds").get<double>());
+  EXPECT_GT(summary.at("bonds_reformed").get<double>(), summary.at("n_bonds").get<double>());
   // Flat: the mean stress near 1.5 % and near 2.8 % strain (windows of 0.4 %, about 25 records each)
   // differ by less than 5 % of the mean over 1.5-2.8 %. Measured: 228 and 220 MPa, −3.4 % (seed 2:
   // −2.8 %); with the assembly geometry as the reference 710 and 938 MPa, +28 %.

@@ -22,6 +22,7 @@
 #include "demcp/config/config.hpp"
 #include "demcp/core/math.hpp"
 #include "demcp/simulation/tensile_run.hpp"
+#include "../support/curve.hpp"
 
 using namespace demcp;
 namespace fs = std::filesystem;
@@ -43,41 +44,9 @@ std::string euler_of_axis(const Vec3& d) {
   return fmt::format("[0, {:.12g}, {:.12g}]", std::acos(u.z()) * rad, std::atan2(u.x(), u.y()) * rad);
 }
 
-struct Curve {
-  std::vector<double> strain, stress;
-};
-
-Curve read_curve(const fs::path& out) {
-  Curve c;
-  std::ifstream csv(out / "stress_strain.csv");
-  std::string line, cell;
-  std::getline(csv, line);
-  std::vector<std::string> header;
-  for (std::stringstream h(line); std::getline(h, cell, ',');) header.push_back(cell);
-  const auto column = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  const std::size_t strain = column("strain"), stress = column("stress_Pa");
-  while (std::getline(csv, line)) {
-    std::vector<double> row;
-    for (std::stringstream r(line); std::getline(r, cell, ',');) row.push_back(std::stod(cell));
-    c.strain.push_back(row.at(strain));
-    c.stress.push_back(row.at(stress));
-  }
-  return c;
-}
-
-// Mean stress over the records with strain in [lo, hi) (NaN if none).
-double mean_stress(const Curve& c, double lo, double hi) {
-  double sum = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < c.strain.size(); ++k)
-    if (c.strain[k] >= lo && c.strain[k] < hi) {
-      sum += c.stress[k];
-      ++n;
-    }
-  return n ? sum / n : NAN;
-}
+using test::Curve;
+using test::mean_stress;
+using test::read_curve;
 
 Curve run_crystal(const std::string& tag, const std::string& lattice, const Vec3& axis, double diameter,
                   double max_strain, double velocity = 2) {
