@@ -22,6 +22,11 @@ function(demcp_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   demcp_target_options(${name})
   target_compile_definitions(${name} PRIVATE DEMCP_TEST_BINARY="$<TARGET_FILE:demcp>")
+  # A sanitized demcp runs tens of times slower (ASan + UBSan: 40 times on a 75 000-bond run): the
+  # tests' time limits for a run (run_demcp_within) stretch by this factor there.
+  if(DEMCP_SANITIZE)
+    target_compile_definitions(${name} PRIVATE DEMCP_TIME_LIMIT_SCALE=5)
+  endif()
   if(T_LABEL STREQUAL "cli")
     add_dependencies(${name} demcp)  # the cli tests run the binary
   endif()

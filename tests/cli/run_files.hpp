@@ -40,11 +40,15 @@ inline std::vector<std::string> csv_rows(const std::string& csv) {
   return rows;
 }
 
-// The demcp binary with `args`, killed after `seconds` (exit 124): a run that should stop at once must
-// not hang the suite when it does not.
+#ifndef DEMCP_TIME_LIMIT_SCALE
+#define DEMCP_TIME_LIMIT_SCALE 1
+#endif
+
+// The demcp binary with `args`, killed after `seconds` (times DEMCP_TIME_LIMIT_SCALE in sanitizer
+// builds; exit 124): a run that should stop at once must not hang the suite when it does not.
 inline Result run_demcp_within(int seconds, const std::string& args) {
   const char* exe = std::getenv("DEMCP_BINARY") ? std::getenv("DEMCP_BINARY") : DEMCP_TEST_BINARY;
-  return run_shell("timeout " + std::to_string(seconds) + " " + exe + " " + args);
+  return run_shell("timeout " + std::to_string(seconds * DEMCP_TIME_LIMIT_SCALE) + " " + exe + " " + args);
 }
 
 // A cylinder of about 700 elements that fractures after about 1 200 steps at the default 5 m/s.
