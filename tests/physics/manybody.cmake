@@ -9,6 +9,3 @@ if(TARGET test_manybody_fit)
 endif()
 demcp_add_test(test_manybody_plasticity SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_manybody_plasticity.cpp
   LIBS demcp_simulation LABEL physics)
-if(TARGET test_manybody_plasticity)
-  target_compile_definitions(test_manybody_plasticity PRIVATE DEMCP_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
-endif()

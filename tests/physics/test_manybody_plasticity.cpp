@@ -23,6 +23,7 @@
 #include <fmt/format.h>
 
 #include "demcp/simulation/tensile_run.hpp"
+#include "../support/cli.hpp"
 #include "../support/curve.hpp"
 
 using namespace demcp;
@@ -30,11 +31,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Ctest sets DEMCP_SOURCE_DIR; run by hand, the source tree this test was built from.
-fs::path source_dir() {
-  const char* source = std::getenv("DEMCP_SOURCE_DIR");
-  return source != nullptr ? source : DEMCP_SOURCE_DIR_DEFAULT;
-}
+using test::source_dir;
 
 using test::Curve;
 using test::mean_stress;

@@ -22,6 +22,7 @@
 #include "demcp/config/config.hpp"
 #include "demcp/core/math.hpp"
 #include "demcp/simulation/tensile_run.hpp"
+#include "../support/cli.hpp"
 #include "../support/curve.hpp"
 
 using namespace demcp;
@@ -29,10 +30,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path source_dir() {
-  const char* source = std::getenv("DEMCP_SOURCE_DIR");
-  return source != nullptr ? source : DEMCP_SOURCE_DIR_DEFAULT;
-}
+using test::source_dir;
 
 constexpr double crss = 100e6;
 
