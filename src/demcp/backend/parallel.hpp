@@ -16,9 +16,9 @@ void for_each_index(std::ptrdiff_t n, const Body& body) {
 
 // body(i) for every i in [0, n), a few independent tasks of uneven cost: each thread takes the next
 // task when done; all in turn on the calling thread when `parallel` is false (large tasks that run
-// their own parallel loops).
+// their own parallel loops). Only the pragma reads `parallel`: unused in the serial build.
 template <class Body>
-void for_each_task(int n, const Body& body, bool parallel) {
+void for_each_task(int n, const Body& body, [[maybe_unused]] bool parallel) {
 #pragma omp parallel for schedule(dynamic) if (parallel)
   for (int i = 0; i < n; ++i) body(i);
 }
