@@ -12,10 +12,12 @@ figures against their criterion:
   isochoric examples/crystal/al_polycrystal.yaml scaled: lateral over axial strain increments of the
             gauge between 2 % and 5 % against 0.5.
   taylor    a random polycrystal, h0 = 0: flow stress over xi0 in [2.6, 3.1].
+  unloading examples/crystal/al_polycrystal.yaml scaled, unloaded at 2 % and 5 %: each unloading
+            modulus within 3 % of the initial Young's modulus.
 The yield measure is the flow stress, the mean stress over 0.80-0.95 % strain: with h0 = 0 the
 plateau; the 0.2 % offset yield of these short-ramp runs is off (docs/crystal_validation.md).
 
-  scripts/crystal_validation.py BINARY WORKDIR [--study schmid,rotation,isochoric,taylor] [--velocity V]
+  scripts/crystal_validation.py BINARY WORKDIR [--study schmid,rotation,isochoric,taylor,unloading] [--velocity V]
 """
 import argparse
 import json
@@ -47,13 +49,14 @@ def euler_of_axis(d):
     return (0.0, math.degrees(Phi), math.degrees(phi2))
 
 
-# The share of the neighbourhood's stress in the resolved stress (plasticity.nonlocal_fraction): the
-# figures of docs/crystal_validation.md were made with the element's own stress alone; --nonlocal-fraction.
-NONLOCAL_FRACTION = 0.0
+# Passes of the neighbourhood smoothing of the slip's driving stress and plastic deformation
+# (plasticity.smoothing_passes) written into every config (--smoothing-passes); None: the default.
+SMOOTHING_PASSES = None
 
 
 def config_text(name, lattice, euler, velocity, crss, rate_exponent, grains=1, diameter=4.6e-3,
                 length=0.0, max_strain=0.01, hardening=0.0, vtk=False, ramp=3e-6, density=7800.0, radius=(1.5e-4, 2.5e-4)):
+    smoothing = "" if SMOOTHING_PASSES is None else f"  smoothing_passes: {SMOOTHING_PASSES}\n"
     orientation = ("  orientation: fixed\n  euler_deg: [%.10g, %.10g, %.10g]\n" % euler) if euler else ""
     return f"""name: {name}
 seed: 1
@@ -81,8 +84,7 @@ plasticity:
   hardening_modulus: {hardening}
   rate_exponent: {rate_exponent}
   reference_rate: 0
-  nonlocal_fraction: {NONLOCAL_FRACTION}
-loading:
+{smoothing}loading:
   velocity: {velocity}
   max_strain: {max_strain}
   ramp_time: {ramp}
@@ -119,7 +121,8 @@ def study_schmid(a):
         for axis, euler in AXES.items():
             for v in (a.velocity, a.velocity / 2):
                 name = f"schmid_{lattice}_{axis}_v{v:g}"
-                jobs.append((lattice, axis, v, name, config_text(name, lattice, euler, v, a.crss, a.rate_exponent)))
+                jobs.append((lattice, axis, v, name, config_text(name, lattice, euler, v, a.crss, a.rate_exponent,
+                                                                 diameter=a.schmid_diameter)))
     with ThreadPoolExecutor(max_workers=a.jobs) as pool:
         summaries = list(pool.map(lambda j: run(a.binary, a.workdir, j[3], j[4], a.threads, a.reuse), jobs))
     rows = {}
@@ -312,6 +315,26 @@ def study_isochoric(a):
           f"-dlateral/daxial {ratio:.3f} (0.5 +- 0.05) ({wall:.0f} s)")
 
 
+def study_unloading(a):
+    """examples/crystal/al_polycrystal.yaml, scaled, unloaded at 2 % and 5 %: each unloading modulus
+    against the initial Young's modulus (summary.json)."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    cfg = os.path.join(here, "..", "examples", "crystal", "al_polycrystal.yaml")
+    out = os.path.join(a.workdir, "unloading_al")
+    shutil.rmtree(out, ignore_errors=True)
+    t0 = time.time()
+    subprocess.run([a.binary, "run", cfg, "--out", out, "--quiet", "--set", f"specimen.gauge_diameter={a.iso_diameter}",
+                    "--set", "loading.unload_at=[0.02,0.05]", "--set", "loading.max_strain=0.06",
+                    "--set", f"loading.velocity={a.velocity}", "--set", "output.record_every=20",
+                    "--set", "output.vtk=false", "--set", "output.plot=false"],
+                   check=True, env=dict(os.environ, OMP_NUM_THREADS=str(a.threads)))
+    s = json.load(open(os.path.join(out, "summary.json")))
+    E = s["youngs_modulus_Pa"]
+    for at, m in zip((0.02, 0.05), s["unloading_moduli_Pa"]):
+        print(f"unloading at {at:.0%}: {m/1e9:.2f} GPa against E {E/1e9:.2f} GPa: {(m/E-1)*100:+.2f} % (within 3 %)")
+    print(f"({s['n_elements']} elements, {time.time() - t0:.0f} s)")
+
+
 def study_taylor(a):
     name = "taylor_fcc"
     s = run(a.binary, a.workdir, name,
@@ -343,14 +366,16 @@ def main():
     p.add_argument("--vtk-every", type=int, default=1000)
     p.add_argument("--taylor-diameter", type=float, default=12e-3)
     p.add_argument("--taylor-radius", type=float, default=2e-4)
-    p.add_argument("--nonlocal-fraction", type=float, default=0.0,
-                   help="plasticity.nonlocal_fraction of every run (default 0, as the documented figures)")
+    p.add_argument("--smoothing-passes", type=int, default=None,
+                   help="plasticity.smoothing_passes of every run (default: the parameter table's)")
+    p.add_argument("--schmid-diameter", type=float, default=4.6e-3)
     a = p.parse_args()
-    global NONLOCAL_FRACTION
-    NONLOCAL_FRACTION = a.nonlocal_fraction
+    global SMOOTHING_PASSES
+    SMOOTHING_PASSES = a.smoothing_passes
     os.makedirs(a.workdir, exist_ok=True)
     for study in a.study.split(","):
-        {"schmid": study_schmid, "rotation": study_rotation, "taylor": study_taylor, "isochoric": study_isochoric}[study](a)
+        {"schmid": study_schmid, "rotation": study_rotation, "taylor": study_taylor, "isochoric": study_isochoric,
+         "unloading": study_unloading}[study](a)
 
 
 if __name__ == "__main__":

@@ -75,16 +75,31 @@ TEST(SlipValidation, SingleSlipCrystalFlowsAtTheCrssOnItsPrimarySystem) {
   // Schmid's law where one system carries the flow: an FCC crystal pulled along [123] slips on
   // (-111)[101], Schmid factor m = 7/15 = 0.467; without hardening its flow stress times m is ξ₀
   // (Schmid), to the rate sensitivity of the flow rule (n = 50, γ̇ near γ̇₀: about 1 %). 1 500
-  // elements; measured flow·m/ξ₀ 0.962 at 0.8-0.95 % strain (the full 5 300-element [123] crystal:
-  // 0.985 at 2.5 %).
+  // elements; measured flow·m/ξ₀ 1.010 at 0.8-0.95 % strain (0.962 without smoothing).
   const double m = 7.0 / 15.0;
   const Curve c = run_crystal("123", "fcc", Vec3(1, 2, 3), 3e-3, 0.01);
   const double flow = mean_stress(c, 0.008, 0.0095);
   std::cout << "[123] flow stress " << flow * 1e-6 << " MPa, flow m / xi0 " << flow * m / crss << "\n";
   EXPECT_NEAR(flow * m / crss, 1.0, 0.05);
   // Quasi-static: at half the loading rate (and so half γ̇₀, plasticity.reference_rate 0) the flow
-  // stress is the same within 1 %. With a fixed γ̇₀ it would fall by 1 − 2^(−1/n) = 1.4 %.
+  // stress is the same within 1 %. With a fixed γ̇₀ it would fall by 1 − 2^(−1/n) = 1.4 %. Measured
+  // −0.96 % (−0.67 % without smoothing; the 5 300-element vertex crystals: −0.31 to −0.44 %).
   const double slow = mean_stress(run_crystal("123_slow", "fcc", Vec3(1, 2, 3), 3e-3, 0.01, 1.0), 0.008, 0.0095);
   std::cout << "at half the rate " << slow * 1e-6 << " MPa\n";
   EXPECT_NEAR(slow / flow, 1.0, 0.01);
+}
+
+TEST(SlipValidation, VertexOrientationsYieldInTheRatiosOfTheirSchmidFactors) {
+  // Schmid's law where several systems share the flow (vertices of the yield surface: [001] 8
+  // systems at m = 0.408, [011] 4 at 0.408, [111] 6 at 0.272): the flow stresses stand as 1/m,
+  // σ[111]/σ[001] = 1.5 and σ[011]/σ[001] = 1, within the bounds of docs/crystal_validation.md
+  // (±0.08 and ±0.05). 1 500 elements each; measured 1.466 and 1.025 with the default
+  // plasticity.smoothing_passes 4 (1.345 for [111] with 0, the element's own stress), 1.478 and 1.020
+  // on 5 300 elements.
+  const double s001 = mean_stress(run_crystal("001", "fcc", Vec3(0, 0, 1), 3e-3, 0.01), 0.008, 0.0095);
+  const double s011 = mean_stress(run_crystal("011", "fcc", Vec3(0, 1, 1), 3e-3, 0.01), 0.008, 0.0095);
+  const double s111 = mean_stress(run_crystal("111", "fcc", Vec3(1, 1, 1), 3e-3, 0.01), 0.008, 0.0095);
+  std::cout << "flow stress [001] " << s001 * 1e-6 << ", [011] " << s011 * 1e-6 << ", [111] " << s111 * 1e-6 << " MPa\n";
+  EXPECT_NEAR(s111 / s001, 1.5, 0.08);
+  EXPECT_NEAR(s011 / s001, 1.0, 0.05);
 }

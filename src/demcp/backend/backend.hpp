@@ -72,8 +72,12 @@ void setup_slip(System& s);
 // Stage, after the forces of the step: per element the stress of its bonds, the slip, the lattice's
 // turn; then every bond's reference state carried by the plastic deformation. Skipped when off.
 void slip_stage(System& s);
+// Passes of the slip stage's neighbourhood smoothing S on a per-element field, in place (scratch: a
+// buffer of the same size). S is self-adjoint in the volume-weighted inner product and keeps a
+// uniform field; its weights are those of the last slip_stage (they follow the intact bonds).
+void smooth_element_field(const System& s, int passes, std::vector<Mat3>& field, std::vector<Mat3>& scratch);
 // The second half of slip_stage: every intact bond's rest length, shear force and many-body reference
-// carried by the mean ΔL_p of its two ends (s.slip.dLp).
+// carried by the mean of its two ends' plastic deformation over the step (s.slip.dLp, smoothed by the stage).
 void carry_bond_references(System& s);
 // Σ_e of the plastic work of every element so far (J); 0 when off.
 double plastic_work(const System& s);

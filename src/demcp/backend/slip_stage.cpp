@@ -4,6 +4,7 @@
 // then every bond's reference state is carried along by the mean plastic deformation of its two ends,
 // so that bonds carry only elastic strain. Per-element outputs, then per-bond updates, each written by
 // its own loop index only: the same bits for any thread count.
+#include <algorithm>
 #include <cmath>
 
 #include "demcp/backend/backend.hpp"
@@ -25,6 +26,7 @@ struct Neighbourhood {
   double shear_v = 0;            // ½ Σ_b l² (2 k_n + 3 k_s) A / 30  (N m)
   Mat3 dv_x = Mat3::Zero();      // Σ_b Δv ⊗ x
   Mat3 x_x = Mat3::Zero();       // Σ_b x ⊗ x
+  int bonds = 0;                 // intact bonds
 };
 
 Neighbourhood gather_neighbourhood(const System& s, std::size_t el) {
@@ -36,6 +38,7 @@ Neighbourhood gather_neighbourhood(const System& s, std::size_t el) {
     const std::uint32_t entry = adj.entries[k];
     const std::uint32_t b = entry >> 1;
     if (B.state[b] != BondState::intact) continue;
+    ++out.bonds;
     const Vec3& l = B.branch_prev[b];  // x_j − x_i of this step's evaluation
     // Half of the bond's Love–Weber term −f_j ⊗ l goes to each end (the same at either end).
     out.stress_v -= 0.5 * (B.force_j[b] + manybody_pair_force(s, b)) * l.transpose();
@@ -78,7 +81,9 @@ void setup_slip(System& s) {
   const double scale = s.cell.periodic ? s.cell.volume() / solid : 1.0 / s.model.manybody.solid_fraction;
   for (double& v : D.volume) v *= scale;
   D.dLp.assign(n, Mat3::Zero());
-  D.stress_v.assign(n, Mat3::Zero());
+  D.stress.assign(n, Mat3::Zero());
+  D.smoothed.assign(n, Mat3::Zero());
+  D.bond_weight.assign(n, 0.0);
   D.shear.assign(n, 0.0);
   D.spin.assign(n, Vec3::Zero());
   SlipState& st = s.slip_state;
@@ -92,56 +97,86 @@ void setup_slip(System& s) {
   st.plastic_work.assign(n, 0.0);
 }
 
+namespace {
+
+// One pass of the neighbourhood smoothing S: out_e = in_e + Σ_k (w_ek / V_e)(in_k − in_e) over e's
+// intact bonds to elements k of its own grain, w_ek = min(w_e, w_k) with w_e = ½ V_e / z_e. The
+// weights are symmetric, so S is self-adjoint in the volume-weighted inner product (Σ V a·Sb =
+// Σ V Sa·b); a uniform field passes unchanged, and S keeps at least half of each element's own value,
+// so its eigenvalues lie in [0, 1]. Grain boundaries are not smoothed across: the misfit of the
+// neighbouring grains' slip is what loads a polycrystal's grains beyond their own yield.
+void smooth(const System& s, const std::vector<Mat3>& in, std::vector<Mat3>& out) {
+  const SlipData& D = s.slip;
+  const BondAdjacency& adj = s.adjacency;
+  const Bonds& B = s.bonds;
+  const auto& grain = s.elements.grain;
+  const auto n = static_cast<std::ptrdiff_t>(in.size());
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
+    const auto el = static_cast<std::size_t>(ei);
+    Mat3 change = Mat3::Zero();
+    for (std::uint32_t k = adj.offset[el]; k < adj.offset[el + 1]; ++k) {
+      const std::uint32_t entry = adj.entries[k];
+      const std::uint32_t b = entry >> 1;
+      if (B.state[b] != BondState::intact) continue;
+      const std::uint32_t other = (entry & 1u) ? B.i[b] : B.j[b];
+      if (grain[other] != grain[el]) continue;
+      change += std::min(D.bond_weight[el], D.bond_weight[other]) * (in[other] - in[el]);
+    }
+    out[el] = in[el] + change / D.volume[el];
+  }
+}
+
+}  // namespace
+
+void smooth_element_field(const System& s, int passes, std::vector<Mat3>& field, std::vector<Mat3>& scratch) {
+  for (int p = 0; p < passes; ++p) {
+    smooth(s, field, scratch);
+    field.swap(scratch);
+  }
+}
+
 void slip_stage(System& s) {
   if (!slip_on(s)) return;
   const SlipModel& m = s.model.plasticity;
   const SlipSystems& systems = slip_systems(m.lattice);
   SlipData& D = s.slip;
   SlipState& st = s.slip_state;
-  const BondAdjacency& adj = s.adjacency;
-  const Bonds& Bc = s.bonds;
   const double dt = s.dt;
-  const double beta = m.nonlocal_fraction;
   const auto n = static_cast<std::ptrdiff_t>(s.elements.size());
-  // Pass 1: each element's own stress (times its volume), shear modulus and spin.
+  // Pass 1: each element's own stress, shear modulus, spin and smoothing weight.
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
     const auto el = static_cast<std::size_t>(ei);
     const Neighbourhood nb = gather_neighbourhood(s, el);
-    D.stress_v[el] = 0.5 * (nb.stress_v + nb.stress_v.transpose());
+    D.stress[el] = 0.5 * (nb.stress_v + nb.stress_v.transpose()) / D.volume[el];
     D.shear[el] = nb.shear_v / D.volume[el];
     D.spin[el] = dt * axial_vector(best_fit_velocity_gradient(nb.dv_x, nb.x_x));
+    D.bond_weight[el] = nb.bonds ? 0.5 * D.volume[el] / nb.bonds : 0.0;
   }
-  // Pass 2: the stress resolved on the slip systems, (1 − β) the element's own + β that of the element
-  // and its bonded neighbours together (Σ σV / Σ V), β = plasticity.nonlocal_fraction. One element's
-  // Love–Weber stress follows its few force chains and scatters by tens of per cent under a uniform
-  // strain; its neighbourhood's is nearer the material's. The own part keeps slip seeing a zig-zag
-  // mode of neighbouring elements, which the neighbourhood mean is blind to (with β = 1 it grew until
-  // a single crystal run blew up, docs/crystal_plasticity.md).
+  // One element's Love–Weber stress follows its few force chains and scatters by tens of per cent
+  // under a uniform strain. Slip is driven by the smoothed stress Sᵖσ and carries the bonds by the
+  // smoothed plastic deformation SᵖΔL_p: with S self-adjoint, Σ V Sᵖσ : ΔL_p (the work of slip) is
+  // Σ V σ : SᵖΔL_p (the energy the bonds give up), so slip neither creates nor loses energy on any mode.
+  smooth_element_field(s, m.smoothing_passes, D.stress, D.smoothed);
+  // Pass 2: slip on the systems of each element's lattice.
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
     const auto el = static_cast<std::size_t>(ei);
-    Mat3 stress_v = D.stress_v[el];
-    double volume = D.volume[el];
-    for (std::uint32_t k = adj.offset[el]; k < adj.offset[el + 1]; ++k) {
-      const std::uint32_t entry = adj.entries[k];
-      const std::uint32_t b = entry >> 1;
-      if (Bc.state[b] != BondState::intact) continue;
-      const std::uint32_t other = (entry & 1u) ? Bc.i[b] : Bc.j[b];
-      stress_v += D.stress_v[other];
-      volume += D.volume[other];
-    }
-    const Mat3 sigma = (1 - beta) * D.stress_v[el] / D.volume[el] + beta * stress_v / volume;
     const Mat3& g = st.lattice[el];
-    const Mat3 sigma_c = g * sigma * g.transpose();  // in the lattice frame
+    const Mat3 sigma_c = g * D.stress[el] * g.transpose();  // in the lattice frame
     const SlipStep step = slip_step(m.law, D.basis, mandel(sigma_c), st.crss[el], D.shear[el], dt);
     harden(m.law, D.hardening, step.dgamma, st.crss[el]);
     st.gamma[el] += step.dgamma;
     st.plastic_work[el] += D.volume[el] * step.tau.dot(step.dgamma);
-    const Mat3 dLp = g.transpose() * plastic_increment(systems, step.dgamma) * g;
-    D.dLp[el] = dLp;
-    // The neighbourhood's spin over the step less the plastic spin turns the lattice.
-    st.lattice[el] = rotate_lattice(g, D.spin[el], dLp);
+    D.dLp[el] = g.transpose() * plastic_increment(systems, step.dgamma) * g;
+  }
+  smooth_element_field(s, m.smoothing_passes, D.dLp, D.smoothed);
+  // Pass 3: the neighbourhood's spin less the plastic spin of the material turns the lattice.
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::ptrdiff_t ei = 0; ei < n; ++ei) {
+    const auto el = static_cast<std::size_t>(ei);
+    st.lattice[el] = rotate_lattice(st.lattice[el], D.spin[el], D.dLp[el]);
   }
   carry_bond_references(s);
 }

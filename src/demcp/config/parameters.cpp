@@ -257,13 +257,13 @@ const std::vector<ParamSpec>& parameter_table() {
               "flows at the stresses the law gives at its reference rate."},
       {.key = "plasticity.latent_ratio", .type = real, .default_value = "1.4", .min = 0,
        .doc = "q: h_αβ is 1 for α = β and for systems on the same plane, q otherwise."},
-      {.key = "plasticity.nonlocal_fraction", .type = real, .default_value = "0", .min = 0, .max = 1,
-       .max_exclusive = true,
-       .doc = "β: the stress resolved on an element's slip systems is (1 − β) its own Love–Weber stress "
-              "plus β the mean over it and its bonded neighbours, which scatters less "
-              "(docs/crystal_plasticity.md); 1 is refused: slip would not see a zig-zag mode of "
-              "neighbouring elements. Above 0 the flow stress depends on the loading rate more than "
-              "the quasi-static check allows (0.8: -2.7 % at half the rate), so 0 is the default."},
+      {.key = "plasticity.smoothing_passes", .type = integer, .default_value = "4", .min = 0, .max = 16,
+       .doc = "p: passes of the neighbourhood smoothing S (within each grain) that both the slip's "
+              "driving stress (Sᵖσ) and the plastic deformation that carries the bonds (SᵖΔL_p) go "
+              "through. One element's Love–Weber stress scatters by about 35 % under a uniform load, "
+              "which lets a crystal flow below Schmid's law where several systems share the load; S is "
+              "self-adjoint, so the work of slip stays the energy the bonds release "
+              "(docs/crystal_plasticity.md)."},
 
       {.key = "dynamics.damping", .type = real, .default_value = "0.7", .min = 0, .max = 1,
        .max_exclusive = true,

@@ -53,7 +53,7 @@ SlipModel slip_model_from_config(const Config& c) {
   p.law.rate_exponent = c.get_real("plasticity.rate_exponent");
   p.law.reference_rate = c.get_real("plasticity.reference_rate");
   p.latent_ratio = c.get_real("plasticity.latent_ratio");
-  p.nonlocal_fraction = c.get_real("plasticity.nonlocal_fraction");
+  p.smoothing_passes = static_cast<int>(c.get_int("plasticity.smoothing_passes"));
   return p;
 }
 

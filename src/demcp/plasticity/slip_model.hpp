@@ -12,7 +12,7 @@ struct SlipModel {
   Lattice lattice = Lattice::fcc;
   SlipLaw law;
   double latent_ratio = 1;       // q of the hardening matrix
-  double nonlocal_fraction = 0;  // β: share of the neighbourhood's stress in the resolved stress
+  int smoothing_passes = 0;      // p: passes of the neighbourhood smoothing (slip_stage)
 };
 
 // Derived data and scratch of the slip stage, sized at set-up (no allocation in the step).
@@ -21,7 +21,9 @@ struct SlipData {
   SlipMatrix hardening;         // hardening_matrix of the lattice
   std::vector<double> volume;   // per element: its volume V_e (m³)
   std::vector<Mat3> dLp;        // per element: ΔL_p of the last step, sample frame
-  std::vector<Mat3> stress_v;   // per element, scratch: its bonds' Love–Weber stress × V_e (N m)
+  std::vector<Mat3> stress;     // per element, scratch: the driving stress Sᵖσ (Pa)
+  std::vector<Mat3> smoothed;   // per element, scratch: one smoothing pass's result
+  std::vector<double> bond_weight;  // per element: w_e = ½ V_e / z_e, z_e its intact bonds (m³)
   std::vector<double> shear;    // per element, scratch: effective shear modulus μ_e (Pa)
   std::vector<Vec3> spin;       // per element, scratch: its neighbourhood's spin over the step (rad)
 };

@@ -12,13 +12,15 @@ SlipStep slip_step(const SlipLaw& law, const SchmidBasis& M, const Vec6& sigma_t
   out.iterations = 0;
   Vec6 sigma = sigma_trial;
   SlipVector tau = M.transpose() * sigma, slope;
-  double stiffness = 0;
-  for (int a = 0; a < slip_system_count; ++a) {
-    out.dgamma[a] = dt * slip_rate(law, tau[a], xi[a]);
-    slope[a] = dt * slip_rate_slope(law, tau[a], xi[a]);
-    stiffness = std::max(stiffness, slope[a] * mu);
-  }
-  if (stiffness < 1e-3) {
+  // Δγ and dt ∂γ̇/∂τ of every system at the stress σ (one rate_power each).
+  auto rates = [&] {
+    for (int a = 0; a < slip_system_count; ++a) {
+      out.dgamma[a] = dt * slip_rate(law, tau[a], xi[a]);
+      slope[a] = tau[a] == 0 ? 0.0 : law.rate_exponent * out.dgamma[a] / tau[a];
+    }
+  };
+  rates();
+  if (slope.maxCoeff() * mu < 1e-3) {
     out.tau = tau - 2 * mu * (M.transpose() * (M * out.dgamma));
     return out;
   }
@@ -27,13 +29,13 @@ SlipStep slip_step(const SlipLaw& law, const SchmidBasis& M, const Vec6& sigma_t
   for (int it = 0; it < 2000; ++it) {
     const Vec6 R = sigma - sigma_trial + 2 * mu * (M * out.dgamma);
     if (R.cwiseAbs().maxCoeff() <= tol) break;
-    const Mat66 J = Mat66::Identity() + 2 * mu * M * slope.asDiagonal() * M.transpose();
+    // J = I + 2μ Σ_α dt ∂γ̇_α/∂τ m_α m_αᵀ, built from the systems that slip (a rank-one update each).
+    Mat66 J = Mat66::Identity();
+    for (int a = 0; a < slip_system_count; ++a)
+      if (slope[a] > 0) J.noalias() += (2 * mu * slope[a]) * M.col(a) * M.col(a).transpose();
     sigma -= J.llt().solve(R);
     tau = M.transpose() * sigma;
-    for (int a = 0; a < slip_system_count; ++a) {
-      out.dgamma[a] = dt * slip_rate(law, tau[a], xi[a]);
-      slope[a] = dt * slip_rate_slope(law, tau[a], xi[a]);
-    }
+    rates();
     out.iterations = it + 1;
   }
   out.tau = tau;

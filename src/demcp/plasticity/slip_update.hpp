@@ -4,6 +4,7 @@
 //   γ̇_α = γ̇₀ |τ_α/ξ_α|ⁿ sgn τ_α
 //   ξ̇_α = h₀ |1 − ξ_α/ξ∞|ᵃ sgn(1 − ξ_α/ξ∞) Σ_β h_αβ |γ̇_β|   (the saturation of the receiving system α)
 #pragma once
+#include <algorithm>
 #include <cmath>
 
 #include "demcp/plasticity/slip_systems.hpp"
@@ -21,21 +22,34 @@ struct SlipLaw {
   double reference_rate = 0;      // γ̇₀ (1/s)
 };
 
-// γ̇ of one system. |τ/ξ|ⁿ is capped at e^300 so that a far over-stressed trial state gives a huge
-// but finite rate (and slope, and Newton matrix), which the implicit update then brings down.
+// rⁿ for r ≥ 0, capped at e³⁰⁰ so that a far over-stressed trial state gives a huge but finite rate
+// (and slope, and Newton matrix), which the implicit update then brings down. Evaluated for every
+// system of every element at every Newton iteration: by repeated squaring where n is a whole number
+// up to 64 (the usual 20 or 50: a few multiplications instead of a log and an exp), else exp(n ln r).
+inline double rate_power(double r, double n) {
+  constexpr double cap = 1.9424263952412559e130;  // e³⁰⁰
+  const int whole = static_cast<int>(n);
+  if (whole == n && whole <= 64) {
+    double power = 1, base = r;
+    for (int k = whole; k > 0; k >>= 1) {
+      if (k & 1) power *= base;
+      base *= base;
+    }
+    return std::min(power, cap);
+  }
+  return std::exp(std::min(n * std::log(r), 300.0));
+}
+
+// γ̇ of one system.
 inline double slip_rate(const SlipLaw& law, double tau, double xi) {
-  const double r = std::abs(tau) / xi;
-  if (r == 0) return 0;
-  const double rate = law.reference_rate * std::exp(std::min(law.rate_exponent * std::log(r), 300.0));
+  const double rate = law.reference_rate * rate_power(std::abs(tau) / xi, law.rate_exponent);
   return tau < 0 ? -rate : rate;
 }
 
-// dγ̇/dτ of one system (≥ 0).
+// dγ̇/dτ of one system (≥ 0): n γ̇/τ.
 inline double slip_rate_slope(const SlipLaw& law, double tau, double xi) {
-  const double r = std::abs(tau) / xi;
-  if (r == 0) return 0;
-  return law.rate_exponent * law.reference_rate *
-         std::exp(std::min((law.rate_exponent - 1) * std::log(r), 300.0)) / xi;
+  if (tau == 0) return 0;
+  return law.rate_exponent * slip_rate(law, tau, xi) / tau;
 }
 
 // h₀ |1 − ξ/ξ∞|ᵃ sgn(1 − ξ/ξ∞): the hardening per unit of (interaction-weighted) slip.

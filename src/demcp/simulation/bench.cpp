@@ -12,7 +12,9 @@
 #include "demcp/backend/backend.hpp"
 #include "demcp/backend/threads.hpp"
 #include "demcp/bonds/network.hpp"
+#include "demcp/config/defaults.hpp"
 #include "demcp/dynamics/step.hpp"
+#include "demcp/model/model.hpp"
 #include "demcp/neighbor/pair_search.hpp"
 #include "demcp/packing/packing.hpp"
 #include "demcp/packing/specimen.hpp"
@@ -115,16 +117,33 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-// Ten alternating rounds of steps/10 bonds steps and steps/10 slip steps (every system slipping: a
-// slip resistance of 1 MPa, far below the stresses of the pull), then the ratio of the medians of
-// their per-step times.
-double slip_cost_ratio(const BenchProblem& bonds_problem, int steps) {
-  BenchProblem a = bonds_problem, b = bonds_problem;
+// The slip step (the table's default plasticity.* law) timed in the plastic range of a pull: the problem is first pulled to 0.1 % grip strain
+// (bonds model), then the slip copy's resistance is set to the median over its elements of their
+// largest resolved shear stress, so that about half of them flow at once and the rest come to yield
+// as the pull goes on (timing the stage at a resistance far below the stresses would time its
+// far-over-stressed regime, which no run stays in). Then ten alternating rounds of steps/10 bonds
+// steps and steps/10 slip steps, and the ratio of the medians of their per-step times.
+double slip_cost_ratio(const BenchProblem& bonds_problem, const SlipModel& slip, int steps) {
+  BenchProblem a = bonds_problem;
+  const double grip_rate = 2 * a.rig.velocity / a.rig.grip_gap0;
+  const auto preload = static_cast<int>(std::ceil(1e-3 / (grip_rate * a.system.dt)));
+  for (int k = 0; k < preload; ++k) {
+    drive_grips(a.system, a.rig);
+    step(a.system, false);
+  }
+  BenchProblem b = a;
   SlipModel& m = b.system.model.plasticity;
+  m = slip;
   m.enabled = true;
-  m.law.crss = 1e6;
-  m.law.reference_rate = 2 * b.rig.velocity / b.rig.grip_gap0;
+  m.law.crss = 1e300;  // a first stage with no slip gives the element stresses
+  m.law.reference_rate = grip_rate;
   backend::setup_slip(b.system);
+  backend::slip_stage(b.system);
+  std::vector<double> largest;
+  for (std::size_t e = 0; e < b.system.elements.size(); ++e)
+    largest.push_back((b.system.slip.basis.transpose() * mandel(b.system.slip.stress[e])).cwiseAbs().maxCoeff());
+  m.law.crss = m.law.saturation_crss = median(largest);
+  for (auto& xi : b.system.slip_state.crss) xi.setConstant(m.law.crss);
   const int per_round = std::max(1, steps / 10);
   std::vector<double> bonds_s, slip_s;
   for (int round = 0; round < 10; ++round)
@@ -158,7 +177,7 @@ BenchResult run_bench(const BenchOptions& opts) {
   const double wall_s = seconds_since(t1);
 
   BenchResult r{};
-  if (opts.slip) r.slip_cost_ratio = slip_cost_ratio(p, opts.steps);
+  if (opts.slip) r.slip_cost_ratio = slip_cost_ratio(p, slip_model_from_config(table_defaults()), opts.steps);
   r.elements = s.elements.size();
   r.bonds = s.bonds.size();
   r.steps = opts.steps;
