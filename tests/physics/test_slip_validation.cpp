@@ -21,6 +21,7 @@
 
 #include "demcp/config/config.hpp"
 #include "demcp/core/math.hpp"
+#include "demcp/crystal/orientation.hpp"
 #include "demcp/simulation/tensile_run.hpp"
 #include "../support/cli.hpp"
 #include "../support/curve.hpp"
@@ -47,7 +48,7 @@ using test::mean_stress;
 using test::read_curve;
 
 Curve run_crystal(const std::string& tag, const std::string& lattice, const Vec3& axis, double diameter,
-                  double max_strain, double velocity = 2) {
+                  double max_strain, double velocity = 2, nlohmann::json* summary = nullptr) {
   std::vector<std::string> overrides = {
       "manybody.type=none", "manybody.dC11=0", "manybody.dC12=0", "manybody.dC44=0", "material.density=7800",
       "bonds.modulus=200e9",
@@ -65,6 +66,7 @@ Curve run_crystal(const std::string& tag, const std::string& lattice, const Vec3
   fs::remove_all(options.out_dir);
   run_tensile_test(config, options);
   Curve c = read_curve(options.out_dir);
+  if (summary) *summary = nlohmann::json::parse(std::ifstream(options.out_dir / "summary.json"));
   fs::remove_all(options.out_dir);
   return c;
 }
@@ -102,4 +104,28 @@ TEST(SlipValidation, VertexOrientationsYieldInTheRatiosOfTheirSchmidFactors) {
   std::cout << "flow stress [001] " << s001 * 1e-6 << ", [011] " << s011 * 1e-6 << ", [111] " << s111 * 1e-6 << " MPa\n";
   EXPECT_NEAR(s111 / s001, 1.5, 0.08);
   EXPECT_NEAR(s011 / s001, 1.0, 0.05);
+}
+
+TEST(SlipValidation, SingleSlipCrystalTurnsItsAxisTowardTheSlipDirection) {
+  // Lattice rotation in single slip: an FCC crystal along [123] slips on (-111)[101], and its tensile
+  // axis, seen in the crystal frame, turns toward [101] in the plane of the two by L sin λ = L₀ sin λ₀
+  // (λ the angle between the axis and the slip direction, L/L₀ = 1 + ε, ε the gauge's strain). After
+  // 10 % grip strain the gauge's mean lattice orientation (summary.json gauge_orientation) puts the
+  // axis within 1.5° of that (ε from the extensometer, which spans the same elements). Measured 0.36°:
+  // the axis turned 4.03° of the 4.37° predicted (without smoothing 1.50°: 2.92° turned).
+  nlohmann::json summary;
+  const Curve c = run_crystal("123_rotation", "fcc", Vec3(1, 2, 3), 3e-3, 0.10, 2.0, &summary);
+  const std::vector<double> q = summary.at("gauge_orientation").get<std::vector<double>>();
+  const Vec3 axis = sample_to_crystal(Quat(q[0], q[1], q[2], q[3]).normalized()) * Vec3::UnitZ();
+  const Vec3 axis0 = Vec3(1, 2, 3).normalized(), slip = Vec3(1, 0, 1).normalized();
+  const double lambda0 = std::acos(axis0.dot(slip));
+  const double lambda = std::asin(std::sin(lambda0) / (1 + c.strain.back()));
+  const Vec3 across = (axis0 - axis0.dot(slip) * slip).normalized();
+  const Vec3 expected = std::cos(lambda) * slip + std::sin(lambda) * across;
+  const double off_deg = std::acos(std::clamp(axis.dot(expected), -1.0, 1.0)) * 180 / M_PI;
+  const double turned_deg = std::acos(std::clamp(axis.dot(axis0), -1.0, 1.0)) * 180 / M_PI;
+  std::cout << "gauge strain " << c.strain.back() << ": axis turned " << turned_deg << " deg, single slip "
+            << (lambda0 - lambda) * 180 / M_PI << " deg; off it by " << off_deg << " deg\n";
+  EXPECT_LT(off_deg, 1.5);
+  EXPECT_GT(turned_deg, 2.0);  // it did turn (single slip: 4.4°)
 }
