@@ -3,7 +3,9 @@
 # (cli: determinism on 1 and 2 threads, resume, SIGKILL, bad input); any report stops the test that
 # made it and fails the script. Left out: the physics tests (labels physics and long: minutes each
 # under ASan, e.g. LatticeElastic.T1 420 s against 6 s in Release; long ones not even built), soak,
-# and Cli.ManyBodyFit* (a many-body fit and a probe, about a minute in Release).
+# Cli.ManyBodyFit* (a many-body fit and a probe, about a minute in Release) and
+# Cli.EveryExampleConfigRuns (it packs every example's specimen, the 50 000-element benchmark's too:
+# 248 s under ASan, the largest share of that stage; the Release suite runs it).
 #   address: AddressSanitizer + UndefinedBehaviorSanitizer (GCC) in build-asan/.
 #   thread:  ThreadSanitizer (clang, LLVM's libomp with its Archer tool) in build-tsan/: the tests
 #            that run code on several threads (below).
@@ -17,7 +19,7 @@ jobs=$(nproc)
 # assertions on (no NDEBUG).
 common=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O2 -g1" -DDEMCP_BENCH=OFF -DDEMCP_LONG_TESTS=OFF
         -DDEMCP_PYTHON_MODULE=OFF)
-skip=(-E '^Cli\.ManyBodyFit')
+skip=(-E '^Cli\.ManyBodyFit|^Cli\.EveryExampleConfigRuns$')
 
 for kind in "${kinds[@]}"; do
   case "$kind" in
