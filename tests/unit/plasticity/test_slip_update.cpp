@@ -40,6 +40,19 @@ double steady_tau(const SlipLaw& law, double mu, double rate, double dt, int ste
   return tau;
 }
 
+TEST(SlipUpdate, RatePowerIsRToTheNUpToItsCap) {
+  // Repeated squaring (whole n up to 64) and exp(n ln r) (any other n) both give rⁿ to a few ulp per
+  // multiplication, and both stop at e³⁰⁰, far past any stress a step can reach but finite.
+  for (const double n : {1.0, 2.0, 5.0, 20.0, 50.0, 64.0, 65.0, 7.5, 33.3})
+    for (const double r : {0.0, 1e-3, 0.37, 0.99, 1.0, 1.02, 1.7, 3.0}) {
+      const double expect = std::min(std::pow(r, n), std::exp(300.0));
+      EXPECT_NEAR(rate_power(r, n), expect, 1e-13 * std::max(expect, 1e-300)) << "r " << r << ", n " << n;
+    }
+  EXPECT_EQ(rate_power(1e10, 50.0), std::exp(300.0));
+  EXPECT_EQ(rate_power(1e20, 7.5), std::exp(300.0));
+  EXPECT_TRUE(std::isfinite(rate_power(1e300, 64.0)));
+}
+
 TEST(SlipUpdate, SteadyStateIsTheRateLawsAtTheImposedRate) {
   const double mu = 40e9, rate = 1e3;
   for (const double n : {5.0, 20.0, 50.0}) {
