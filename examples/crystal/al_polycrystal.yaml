@@ -2,7 +2,8 @@
 # systems of each element's lattice (docs/crystal_plasticity.md), DAMASK's classic Al phenopowerlaw
 # example: n 20, a 2.25, h0 75 MPa, xi0 31 MPa, xi_inf 63 MPa, latent q 1.4; reference rate: the grips'
 # nominal strain rate. The pair bonds are isotropic and not fitted to aluminium's constants: bond
-# modulus 80 GPa gives a Young's modulus near aluminium's 70 GPa on this packing.
+# modulus 124 GPa gives aluminium's Young's modulus in the bulk of this packing (demcp elastic:
+# K 33.0, G 30.4 GPa, E 69.7 GPa; Poisson's ratio 0.15, where pair bonds cannot reach aluminium's 0.35).
 #   demcp run examples/crystal/al_polycrystal.yaml
 base: ../default.yaml
 name: al_polycrystal
@@ -14,7 +15,7 @@ specimen:
 grains:
   count: 100
 bonds:
-  modulus: 80.0e9
+  modulus: 124.0e9
 plasticity:
   model: slip
   lattice: fcc
