@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The slip stage (plasticity.model: slip; docs/crystal_plasticity.md): per element, the Love–Weber
-// stress of its bonds, the phenopowerlaw slip on its lattice's systems and the turn of its lattice;
-// then every bond's reference state is carried along by the mean plastic deformation of its two ends,
-// so that bonds carry only elastic strain. Per-element outputs, then per-bond updates, each written by
+// stress of its bonds smoothed within its grain, the phenopowerlaw slip on its lattice's systems, the
+// plastic deformation smoothed the same way, and the turn of its lattice; then every bond's reference
+// state is carried along by the mean smoothed plastic deformation of its two ends, so that bonds carry
+// only elastic strain. Per-element outputs, then per-bond updates, each written by
 // its own loop index only: the same bits for any thread count.
 #include <algorithm>
 #include <cmath>

@@ -20,7 +20,7 @@ struct SlipData {
   SchmidBasis basis;            // schmid_basis of the lattice
   SlipMatrix hardening;         // hardening_matrix of the lattice
   std::vector<double> volume;   // per element: its volume V_e (m³)
-  std::vector<Mat3> dLp;        // per element: ΔL_p of the last step, sample frame
+  std::vector<Mat3> dLp;        // per element: smoothed ΔL_p of the last step, sample frame
   std::vector<Mat3> stress;     // per element, scratch: the driving stress Sᵖσ (Pa)
   std::vector<Mat3> smoothed;   // per element, scratch: one smoothing pass's result
   std::vector<double> bond_weight;  // per element: w_e = ½ V_e / z_e, z_e its intact bonds (m³)
