@@ -275,18 +275,26 @@ def study_rotation(a):
     print("  wrote", png)
 
 
+def run_al_example(a, name, overrides):
+    """Runs examples/crystal/al_polycrystal.yaml at the gauge diameter --iso-diameter with the overrides
+    into WORKDIR/name (emptied first), without a plot; returns the output folder."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    cfg = os.path.join(here, "..", "examples", "crystal", "al_polycrystal.yaml")
+    out = os.path.join(a.workdir, name)
+    shutil.rmtree(out, ignore_errors=True)
+    command = [a.binary, "run", cfg, "--out", out, "--quiet"]
+    for o in [f"specimen.gauge_diameter={a.iso_diameter}", "output.plot=false"] + overrides:
+        command += ["--set", o]
+    subprocess.run(command, check=True, env=dict(os.environ, OMP_NUM_THREADS=str(a.threads)))
+    return out
+
+
 def study_isochoric(a):
     """examples/crystal/al_polycrystal.yaml, scaled: lateral over axial strain increments of the gauge's
     middle half between 2 % and 5 % (surface elements: radial strain)."""
     from demcp_vtu import read_vtu
-    here = os.path.dirname(os.path.abspath(__file__))
-    cfg = os.path.join(here, "..", "examples", "crystal", "al_polycrystal.yaml")
-    out = os.path.join(a.workdir, "isochoric_al")
-    shutil.rmtree(out, ignore_errors=True)
     t0 = time.time()
-    subprocess.run([a.binary, "run", cfg, "--out", out, "--quiet", "--set", f"specimen.gauge_diameter={a.iso_diameter}",
-                    "--set", "loading.max_strain=0.055", "--set", f"output.vtk_every={a.vtk_every}",
-                    "--set", "output.plot=false"], check=True, env=dict(os.environ, OMP_NUM_THREADS=str(a.threads)))
+    out = run_al_example(a, "isochoric_al", ["loading.max_strain=0.055", f"output.vtk_every={a.vtk_every}"])
     wall = time.time() - t0
     pvd = open(os.path.join(out, "vtk", "series.pvd")).read()
     rows = []
@@ -318,16 +326,10 @@ def study_isochoric(a):
 def study_unloading(a):
     """examples/crystal/al_polycrystal.yaml, scaled, unloaded at 2 % and 5 %: each unloading modulus
     against the initial Young's modulus (summary.json)."""
-    here = os.path.dirname(os.path.abspath(__file__))
-    cfg = os.path.join(here, "..", "examples", "crystal", "al_polycrystal.yaml")
-    out = os.path.join(a.workdir, "unloading_al")
-    shutil.rmtree(out, ignore_errors=True)
     t0 = time.time()
-    subprocess.run([a.binary, "run", cfg, "--out", out, "--quiet", "--set", f"specimen.gauge_diameter={a.iso_diameter}",
-                    "--set", "loading.unload_at=[0.02,0.05]", "--set", "loading.max_strain=0.06",
-                    "--set", f"loading.velocity={a.velocity}", "--set", "output.record_every=20",
-                    "--set", "output.vtk=false", "--set", "output.plot=false"],
-                   check=True, env=dict(os.environ, OMP_NUM_THREADS=str(a.threads)))
+    out = run_al_example(a, "unloading_al", ["loading.unload_at=[0.02,0.05]", "loading.max_strain=0.06",
+                                             f"loading.velocity={a.velocity}", "output.record_every=20",
+                                             "output.vtk=false"])
     s = json.load(open(os.path.join(out, "summary.json")))
     E = s["youngs_modulus_Pa"]
     for at, m in zip((0.02, 0.05), s["unloading_moduli_Pa"]):
