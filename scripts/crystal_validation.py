@@ -188,20 +188,25 @@ def primary_system(axis):
     return best
 
 
-def frame_axes(out):
-    """(strain, mean tensile axis in the crystal frame) of the gauge's middle half in every VTU frame."""
+def gauge_frames(out):
+    """Per VTU frame of a run: (frame, positions x, initial positions x0, mask of the gauge's middle half
+    by initial z, its axial strain: the slope of z against z0 there, less 1)."""
     from demcp_vtu import read_vtu
     pvd = open(os.path.join(out, "vtk", "series.pvd")).read()
-    files = re.findall(r'file="([^"]+)"', pvd)
-    path = []
-    for name in files:
+    for name in re.findall(r'file="([^"]+)"', pvd):
         f = read_vtu(os.path.join(out, "vtk", name))
         x = f.points
         x0 = x - f.point_fields["displacement"]
         z0 = x0[:, 2]
         lo, hi = np.percentile(z0, 25), np.percentile(z0, 75)
         mid = (z0 > lo) & (z0 < hi)
-        strain = np.polyfit(z0[mid], x[mid, 2], 1)[0] - 1
+        yield f, x, x0, mid, np.polyfit(z0[mid], x[mid, 2], 1)[0] - 1
+
+
+def frame_axes(out):
+    """(strain, mean tensile axis in the crystal frame) of the gauge's middle half in every VTU frame."""
+    path = []
+    for f, _, _, mid, strain in gauge_frames(out):
         axes = np.array([qu2om(q) @ np.array([0, 0, 1.0]) for q in f.point_fields["orientation"][mid]])
         mean = axes.mean(axis=0)
         path.append((strain, mean / np.linalg.norm(mean)))
@@ -292,20 +297,11 @@ def run_al_example(a, name, overrides):
 def study_isochoric(a):
     """examples/crystal/al_polycrystal.yaml, scaled: lateral over axial strain increments of the gauge's
     middle half between 2 % and 5 % (surface elements: radial strain)."""
-    from demcp_vtu import read_vtu
     t0 = time.time()
     out = run_al_example(a, "isochoric_al", ["loading.max_strain=0.055", f"output.vtk_every={a.vtk_every}"])
     wall = time.time() - t0
-    pvd = open(os.path.join(out, "vtk", "series.pvd")).read()
     rows = []
-    for name in re.findall(r'file="([^"]+)"', pvd):
-        f = read_vtu(os.path.join(out, "vtk", name))
-        x = f.points
-        x0 = x - f.point_fields["displacement"]
-        z0 = x0[:, 2]
-        lo, hi = np.percentile(z0, 25), np.percentile(z0, 75)
-        mid = (z0 > lo) & (z0 < hi)
-        axial = np.polyfit(z0[mid], x[mid, 2], 1)[0] - 1
+    for f, x, x0, mid, axial in gauge_frames(out):
         r0 = np.hypot(x0[:, 0], x0[:, 1])
         r = np.hypot(x[:, 0], x[:, 1])
         surface = mid & (r0 > r0[mid].max() - 2 * f.point_fields["radius"].max())
