@@ -78,17 +78,14 @@ void print_elastic(const ElasticReport& r, const Config& c, const fs::path& file
 int elastic(const ElasticArgs& e) {
   const CommonArgs& a = e.common;
   const Config c = load(a);
-  const fs::path out = command_output_dir(a, "elastic");
-  std::vector<fs::path> inputs;
-  if (!a.config.empty()) inputs.emplace_back(a.config);
-  check_result_file(out / "stiffness.json", inputs, e.force, "elastic: output");
+  const fs::path file = config_result_file(a, "elastic", "stiffness.json", e.force);
   use_threads(a);
   const ElasticReport r = [&] {
     Progress progress("elastic", a.quiet);
     return elastic_report(c, e.check_stability, [&](const std::string& phase) { progress.update(phase); });
   }();
-  write_result(out / "stiffness.json", stiffness_json(r), e.force);
-  print_elastic(r, c, out / "stiffness.json", e.target.target());
+  write_result(file, stiffness_json(r), e.force);
+  print_elastic(r, c, file, e.target.target());
   return 0;
 }
 
@@ -113,10 +110,7 @@ int fit(const FitArgs& f) {
   if (!t) throw InputError("fit: give --material ID or --C11, --C12 and --C44 (GPa)");
   require_valid_target(*t);  // before the output folder is made
   const Config base = load(a);
-  const fs::path out = command_output_dir(a, "fit");
-  std::vector<fs::path> inputs;
-  if (!a.config.empty()) inputs.emplace_back(a.config);
-  check_result_file(out / "fit.json", inputs, f.force, "fit: output");
+  const fs::path file = config_result_file(a, "fit", "fit.json", f.force);
   use_threads(a);
   const FitResult r = [&] {
     Progress progress("fit", a.quiet);
@@ -125,8 +119,8 @@ int fit(const FitArgs& f) {
     progress.update("assembling the cell");
     return f.model == "manybody" ? fit_manybody_model(*t, base, options) : fit_pair_model(*t, base, options);
   }();
-  write_result(out / "fit.json", fit_json(r), f.force);
-  print_fit(r, out / "fit.json");
+  write_result(file, fit_json(r), f.force);
+  print_fit(r, file);
   return 0;
 }
 

@@ -45,6 +45,14 @@ void check_result_file(const fs::path& path, const std::vector<fs::path>& inputs
   check_output_file(path, inputs, force, what);
 }
 
+fs::path config_result_file(const CommonArgs& a, const std::string& command, const std::string& name, bool force) {
+  const fs::path file = command_output_dir(a, command) / name;
+  std::vector<fs::path> inputs;
+  if (!a.config.empty()) inputs.emplace_back(a.config);
+  check_result_file(file, inputs, force, command + ": output");
+  return file;
+}
+
 void write_result(const fs::path& path, const std::string& content, bool force) {
   if (force) write_file_atomically(path, content);
   else write_new_file_atomically(path, content);

@@ -41,6 +41,10 @@ std::filesystem::path command_output_dir(const CommonArgs& a, const std::string&
 void check_result_file(const std::filesystem::path& path, const std::vector<std::filesystem::path>& inputs,
                        bool force, const std::string& what);
 void write_result(const std::filesystem::path& path, const std::string& content, bool force);
+// The result file `name` of a command that reads the config: in command_output_dir(a, command),
+// checked by check_result_file with the config file (if any) as its input.
+std::filesystem::path config_result_file(const CommonArgs& a, const std::string& command, const std::string& name,
+                                         bool force);
 
 // Sets the thread count of the parallel loops of a command that is not a run (--threads; 0: the
 // machine's free cores).
