@@ -260,7 +260,7 @@ const std::vector<ParamSpec>& parameter_table() {
       {.key = "plasticity.smoothing_passes", .type = integer, .default_value = "4", .min = 0, .max = 16,
        .doc = "p: passes of the neighbourhood smoothing S (within each grain) that both the slip's "
               "driving stress (Sᵖσ) and the plastic deformation that carries the bonds (SᵖΔL_p) go "
-              "through. One element's Love–Weber stress scatters by about 35 % under a uniform load, "
+              "through. One element's Love–Weber stress scatters by about 34 % under a uniform load, "
               "which lets a crystal flow below Schmid's law where several systems share the load; S is "
               "self-adjoint, so the work of slip stays the energy the bonds release "
               "(docs/crystal_plasticity.md)."},

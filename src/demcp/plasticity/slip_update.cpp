@@ -12,7 +12,7 @@ SlipStep slip_step(const SlipLaw& law, const SchmidBasis& M, const Vec6& sigma_t
   out.iterations = 0;
   Vec6 sigma = sigma_trial;
   SlipVector tau = M.transpose() * sigma, slope;
-  // Δγ and dt ∂γ̇/∂τ of every system at the stress σ (one rate_power each).
+  // Δγ and dt ∂γ̇/∂τ = n Δγ/τ (≥ 0) of every system at the stress σ (one rate_power each).
   auto rates = [&] {
     for (int a = 0; a < slip_system_count; ++a) {
       out.dgamma[a] = dt * slip_rate(law, tau[a], xi[a]);

@@ -46,12 +46,6 @@ inline double slip_rate(const SlipLaw& law, double tau, double xi) {
   return tau < 0 ? -rate : rate;
 }
 
-// dγ̇/dτ of one system (≥ 0): n γ̇/τ.
-inline double slip_rate_slope(const SlipLaw& law, double tau, double xi) {
-  if (tau == 0) return 0;
-  return law.rate_exponent * slip_rate(law, tau, xi) / tau;
-}
-
 // h₀ |1 − ξ/ξ∞|ᵃ sgn(1 − ξ/ξ∞): the hardening per unit of (interaction-weighted) slip.
 inline double hardening_slope(const SlipLaw& law, double xi) {
   const double x = 1.0 - xi / law.saturation_crss;

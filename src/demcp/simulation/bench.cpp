@@ -12,9 +12,7 @@
 #include "demcp/backend/backend.hpp"
 #include "demcp/backend/threads.hpp"
 #include "demcp/bonds/network.hpp"
-#include "demcp/config/defaults.hpp"
 #include "demcp/dynamics/step.hpp"
-#include "demcp/model/model.hpp"
 #include "demcp/neighbor/pair_search.hpp"
 #include "demcp/packing/packing.hpp"
 #include "demcp/packing/specimen.hpp"
@@ -117,13 +115,14 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-// The slip step (the table's default plasticity.* law) timed in the plastic range of a pull: the problem is first pulled to 0.1 % grip strain
-// (bonds model), then the slip copy's resistance is set to the median over its elements of their
+// The slip step timed in the plastic range of a pull, with the parameter table's plasticity.* law
+// (the system's model holds it): the problem is first pulled to 0.1 % grip strain (bonds model), then
+// the slip copy's resistance, ξ₀ = ξ∞ (no hardening), is set to the median over its elements of their
 // largest resolved shear stress, so that about half of them flow at once and the rest come to yield
 // as the pull goes on (timing the stage at a resistance far below the stresses would time its
 // far-over-stressed regime, which no run stays in). Then ten alternating rounds of steps/10 bonds
 // steps and steps/10 slip steps, and the ratio of the medians of their per-step times.
-double slip_cost_ratio(const BenchProblem& bonds_problem, const SlipModel& slip, int steps) {
+double slip_cost_ratio(const BenchProblem& bonds_problem, int steps) {
   BenchProblem a = bonds_problem;
   const double grip_rate = 2 * a.rig.velocity / a.rig.grip_gap0;
   const auto preload = static_cast<int>(std::ceil(1e-3 / (grip_rate * a.system.dt)));
@@ -133,7 +132,6 @@ double slip_cost_ratio(const BenchProblem& bonds_problem, const SlipModel& slip,
   }
   BenchProblem b = a;
   SlipModel& m = b.system.model.plasticity;
-  m = slip;
   m.enabled = true;
   m.law.crss = 1e300;  // a first stage with no slip gives the element stresses
   m.law.reference_rate = grip_rate;
@@ -177,7 +175,7 @@ BenchResult run_bench(const BenchOptions& opts) {
   const double wall_s = seconds_since(t1);
 
   BenchResult r{};
-  if (opts.slip) r.slip_cost_ratio = slip_cost_ratio(p, slip_model_from_config(table_defaults()), opts.steps);
+  if (opts.slip) r.slip_cost_ratio = slip_cost_ratio(p, opts.steps);
   r.elements = s.elements.size();
   r.bonds = s.bonds.size();
   r.steps = opts.steps;
