@@ -5,7 +5,7 @@
 # under ASan, e.g. LatticeElastic.T1 420 s against 6 s in Release; long ones not even built), soak,
 # Cli.ManyBodyFit* (a many-body fit and a probe, about a minute in Release) and
 # Cli.EveryExampleConfigRuns (it packs every example's specimen, the 50 000-element benchmark's too:
-# 248 s under ASan, the largest share of that stage; the Release suite runs it).
+# the largest entry of the address build's CTest cost data, 248 s; the Release suite runs it).
 #   address: AddressSanitizer + UndefinedBehaviorSanitizer (GCC) in build-asan/.
 #   thread:  ThreadSanitizer (clang, LLVM's libomp with its Archer tool) in build-tsan/: the tests
 #            that run code on several threads (below).
